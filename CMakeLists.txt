@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(aibo_vision VERSION 0.1.0 LANGUAGES C CXX)
+
+# Structure-based colour learning for the Sony ERS-7: firmware, HAL, host simulator, tools.
+# Layers and allowed dependencies: docs/ARCHITECTURE.md.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT DEFINED AIBO_TARGET)
+  set(AIBO_TARGET host CACHE STRING "Target this build is for (host, ers7, mips-be)")
+endif()
+option(AIBO_WERROR "Treat warnings as errors" ON)
+option(AIBO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AIBO_BUILD_BENCH "Build the Google Benchmark microbenchmarks (host only)" ON)
+option(AIBO_BUILD_SIM "Build the host simulator and its tools (host only)" ON)
+
+if(CMAKE_CROSSCOMPILING)
+  set(AIBO_BUILD_BENCH OFF)
+  set(AIBO_BUILD_SIM OFF)
+endif()
+
+include(cmake/AiboFirmware.cmake)
+include(CTest)
+
+add_subdirectory(fixed_point)
+add_subdirectory(hal)
+add_subdirectory(firmware)
+if(AIBO_BUILD_SIM)
+  add_subdirectory(host_sim)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(AIBO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Must come last: it needs the full list of firmware libraries.
+aibo_firmware_gate_targets()
