@@ -1,8 +1,19 @@
-# Google Benchmark microbenchmarks (host). Each area adds a bench_*.cpp here.
+# Google Benchmark microbenchmarks (host only). Each area is a subfolder with a CMakeLists.txt
+# that calls aibo_bench(); every benchmark binary accepts the usual --benchmark_format=json.
 find_package(benchmark REQUIRED)
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-if(bench_sources)
-  add_executable(aibo-bench ${bench_sources})
-  target_link_libraries(aibo-bench PRIVATE benchmark::benchmark_main aibo_fixed_point
-                        aibo_common_flags)
-endif()
+
+# aibo_bench(name SOURCES ... [LIBS ...])
+function(aibo_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark_main aibo_common_flags)
+endfunction()
+
+file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT areas)
+foreach(a IN LISTS areas)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${a}/CMakeLists.txt)
+    add_subdirectory(${a})
+  endif()
+endforeach()
