@@ -1,0 +1,126 @@
+# Timing and memory budgets (docs/budget.md): the cache and cost models' unit tests, the
+# CMVision-style reference kernels the cost model is calibrated on, and on the ERS-7 build the
+# budget run under qemu-mipsel with the budget plugin, its gates and its calibration.
+
+# Host-built helpers (plugin, report tool). Once the top-level CMakeLists.txt adds these folders
+# itself (before tests/), these lines do nothing.
+if(NOT TARGET aibo_qemu_plugin)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tools/qemu_plugin ${PROJECT_BINARY_DIR}/tools/qemu_plugin)
+endif()
+if(NOT TARGET aibo_budget_tool)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tools/budget ${PROJECT_BINARY_DIR}/tools/budget)
+endif()
+
+# The reference kernels follow the firmware rules (prelude, flags) and are compiled like a robot
+# build: -O2 after the build type's flags, on ers7 with the toolchain's -march=rm7000
+# -mno-branch-likely. Not an aibo_firmware_library: they are a yardstick, not robot code, and
+# stay out of the firmware size report; the firmware gate still checks them (test below).
+add_library(aibo_budget_cmvision_ref STATIC ref/src/cmvision_ref.cpp)
+target_include_directories(aibo_budget_cmvision_ref PUBLIC ref/include)
+target_link_libraries(aibo_budget_cmvision_ref PRIVATE aibo_firmware_flags)
+target_compile_options(aibo_budget_cmvision_ref PRIVATE -O2)
+
+add_library(aibo_budget_frames STATIC workload/budget_frames.cpp)
+target_include_directories(aibo_budget_frames PUBLIC workload)
+target_link_libraries(aibo_budget_frames PUBLIC aibo_hal PRIVATE aibo_common_flags)
+
+aibo_test(test_budget_models
+  SOURCES test_cache_model.cpp test_cost_model.cpp test_stage_rules.cpp)
+target_include_directories(test_budget_models PRIVATE ${PROJECT_SOURCE_DIR}/tools/qemu_plugin
+                           ${PROJECT_SOURCE_DIR}/tools/budget)
+
+aibo_test(test_budget_cmvision_ref
+  SOURCES test_cmvision_ref.cpp
+  LIBS aibo_budget_cmvision_ref aibo_budget_frames)
+
+# The workload the plugin measures: the reference pipeline frame by frame, with the markers.
+add_executable(budget_ref_workload workload/ref_workload.cpp workload/budget_markers.cpp)
+target_link_libraries(budget_ref_workload PRIVATE aibo_budget_cmvision_ref aibo_budget_frames
+                      aibo_common_flags)
+target_compile_options(budget_ref_workload PRIVATE -O2 -Wall -Wextra
+                       $<$<BOOL:${AIBO_WERROR}>:-Werror>)
+
+if(CMAKE_CROSSCOMPILING AND BUILD_TESTING)
+  add_test(NAME budget_ref_firmware_gate
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
+            -DALLOW=${PROJECT_SOURCE_DIR}/cmake/firmware_allowed_symbols.txt
+            "-DFILES=$<TARGET_FILE:aibo_budget_cmvision_ref>"
+            -P ${PROJECT_SOURCE_DIR}/cmake/FirmwareGate.cmake)
+  set_tests_properties(budget_ref_firmware_gate PROPERTIES LABELS "${AIBO_TARGET};budget")
+endif()
+
+# ---- The budget run under qemu (ERS-7 build only: the cost model is the RM7000's) ----
+get_property(plugin GLOBAL PROPERTY AIBO_BUDGET_PLUGIN)
+get_property(tool GLOBAL PROPERTY AIBO_BUDGET_TOOL)
+find_program(AIBO_QEMU_MIPSEL qemu-mipsel NO_CMAKE_FIND_ROOT_PATH)
+if(NOT AIBO_TARGET STREQUAL "ers7" OR NOT plugin OR NOT tool OR NOT AIBO_QEMU_MIPSEL)
+  return()
+endif()
+
+set(real ${PROJECT_SOURCE_DIR}/../shared/data/real/tekkotsu_ers7)
+set(pngs "")
+foreach(i 1 2 3 4 5)
+  if(pngs)
+    string(APPEND pngs "|")
+  endif()
+  string(APPEND pngs "${real}/images/easytrain_test${i}.png")
+endforeach()
+# Static memory: every firmware library declared so far (all of them: firmware/, fixed_point/
+# and hal/ come before tests/). The reference kernels are not firmware and are left out.
+get_property(fw_libs GLOBAL PROPERTY AIBO_FIRMWARE_LIBS)
+set(size_files "")
+foreach(lib IN LISTS fw_libs)
+  if(size_files)
+    string(APPEND size_files "|")
+  endif()
+  string(APPEND size_files "$<TARGET_FILE:${lib}>")
+endforeach()
+
+set(budget_dir ${PROJECT_BINARY_DIR}/budget/ref)
+set(run_script ${PROJECT_SOURCE_DIR}/tools/budget/RunBudget.cmake)
+set(common_args -DOUT=${budget_dir} -DTOOL=${tool}
+    "-DTITLE=Budget report: CMVision-style reference kernels (ERS-7 build)")
+set(run_args ${common_args} -DMODE=run "-DQEMU=${AIBO_QEMU_MIPSEL} -L /usr/mipsel-linux-gnu"
+    -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_ref_workload>
+    -DRULES=${PROJECT_SOURCE_DIR}/tools/budget/stages.rules "-DPNGS=${pngs}"
+    -DTABLE=${real}/thresholds/7general.tm -DSYNTHETIC=5
+    -DSIZE=${AIBO_SIZE_TOOL} "-DSIZE_FILES=${size_files}")
+
+# Gates on the reference kernels (the real pipeline's 1.5 ms / 3 ms gates are added here when
+# firmware/vision lands; see docs/budget.md). Worst frame, high estimate:
+#  - no frame of the reference pipeline may exceed 10 ms (the per-frame cap of issue 5);
+#  - segmentation alone within 3 ms: a plain table lookup costs about 2 ms on the robot, so
+#    more means the kernel or the robot flags regressed.
+set(ref_stages ref_segmentation+ref_runs+ref_regions)
+set(gate_args "--gate|frame_cap=*:10|--gate|ref_segmentation=ref_segmentation:3|--min-frames|5")
+
+add_test(NAME budget_ref_run COMMAND ${CMAKE_COMMAND} ${run_args} -P ${run_script})
+add_test(NAME budget_ref_gates
+  COMMAND ${CMAKE_COMMAND} ${common_args} -DMODE=gates "-DREPORT_ARGS=${gate_args}"
+          -P ${run_script})
+# Tekkotsu measured 1.98 + 0.72 + 1.31 = 4.01 ms on a real ERS-7 (ers7-target.md).
+add_test(NAME budget_ref_calibration
+  COMMAND ${CMAKE_COMMAND} ${common_args} -DMODE=calibrate
+          "-DCALIBRATE=${ref_stages}:4.01:30" -P ${run_script})
+set_tests_properties(budget_ref_run PROPERTIES FIXTURES_SETUP budget_ref_counts
+                     LABELS "${AIBO_TARGET};budget")
+set_tests_properties(budget_ref_gates budget_ref_calibration PROPERTIES
+                     FIXTURES_REQUIRED budget_ref_counts LABELS "${AIBO_TARGET};budget"
+                     SKIP_REGULAR_EXPRESSION "BUDGET-SKIP")
+set_tests_properties(budget_ref_run PROPERTIES DEPENDS test_budget_models)
+
+# `cmake --build build/ers7 --target budget_report`: the same run, report in build/ers7/budget/.
+add_custom_target(budget_report
+  COMMAND ${CMAKE_COMMAND} ${run_args} -P ${run_script}
+  COMMAND ${CMAKE_COMMAND} ${common_args} -DMODE=gates "-DREPORT_ARGS=${gate_args}"
+          -P ${run_script}
+  DEPENDS budget_ref_workload aibo_qemu_plugin aibo_budget_tool aibo_budget_cmvision_ref
+  COMMENT "Budget report in ${budget_dir}"
+  VERBATIM)
+
+# The gates bite: the same counts against a limit no real kernel meets must fail.
+add_test(NAME budget_ref_gate_rejects_overrun
+  COMMAND ${CMAKE_COMMAND} ${common_args} -DMODE=gates -DSUFFIX=-overrun
+          "-DREPORT_ARGS=--gate|impossible=*:0.5" -P ${run_script})
+set_tests_properties(budget_ref_gate_rejects_overrun PROPERTIES WILL_FAIL TRUE
+                     FIXTURES_REQUIRED budget_ref_counts LABELS "${AIBO_TARGET};budget")

@@ -1,0 +1,99 @@
+# Runs a budget workload under qemu with the budget plugin and writes the budget report
+# (cmake -P; docs/budget.md). Steps:
+#   MODE=run     nm -> stage map (aibo_budget stagemap), PNG frames -> raw (aibo_budget png2yuv,
+#                or synthetic frames when the PNGs are absent), qemu -plugin -> counts + stats,
+#                static memory (cmake/SizeReport.cmake), then the report without gates;
+#   MODE=gates   the report again with the gates (REPORT_ARGS); fails when a gate fails;
+#   MODE=calibrate  the calibration check (CALIBRATE); prints BUDGET-SKIP on synthetic frames.
+# Inputs: -DMODE -DOUT=<dir> -DTOOL=<aibo_budget> and for run: -DQEMU=<qemu-user> -DPLUGIN=<.so>
+#   -DNM=<target nm> -DBINARY=<workload> -DRULES=<rules> -DPNGS=<a.png|b.png|...> -DTABLE=<tm>
+#   -DSYNTHETIC=<frames> -DSIZE=<target size> -DSIZE_FILES=<archives|...>; -DTITLE;
+#   -DREPORT_ARGS=<arg|arg|...> (gates), -DSUFFIX=<name suffix of the gate report files>;
+#   -DCALIBRATE=<stages:ms:tolerance %>.
+cmake_minimum_required(VERSION 3.25)
+
+function(check_run what)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "budget: ${what} failed (${rc})\n${out}\n${err}")
+  endif()
+endfunction()
+
+file(MAKE_DIRECTORY "${OUT}")
+set(counts "${OUT}/counts.txt")
+set(stats "${OUT}/stats.txt")
+set(size_md "${OUT}/static-memory.md")
+
+if(MODE STREQUAL "run")
+  execute_process(COMMAND ${NM} -C -S --defined-only -n "${BINARY}"
+    OUTPUT_FILE "${OUT}/nm.txt" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  check_run("nm")
+  execute_process(COMMAND "${TOOL}" stagemap --nm "${OUT}/nm.txt" --rules "${RULES}"
+    --out "${OUT}/stage-map.txt" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check_run("stagemap")
+  message("${out}")
+
+  string(REPLACE "|" ";" pngs "${PNGS}")
+  set(have_real ON)
+  if(NOT pngs OR NOT EXISTS "${TABLE}")
+    set(have_real OFF)
+  endif()
+  foreach(p IN LISTS pngs)
+    if(NOT EXISTS "${p}")
+      set(have_real OFF)
+    endif()
+  endforeach()
+  if(have_real)
+    execute_process(COMMAND "${TOOL}" png2yuv --out "${OUT}/frames.raw" ${pngs}
+      RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    check_run("png2yuv")
+    set(workload_args --frames "${OUT}/frames.raw" --table "${TABLE}")
+    file(WRITE "${OUT}/source.txt" "real\n")
+  else()
+    set(workload_args --synthetic ${SYNTHETIC})
+    file(WRITE "${OUT}/source.txt" "synthetic\n")
+    message("budget: real frames absent, using ${SYNTHETIC} synthetic frames")
+  endif()
+
+  string(REPLACE " " ";" qemu_cmd "${QEMU}")
+  execute_process(COMMAND ${qemu_cmd} -plugin "${PLUGIN},map=${OUT}/stage-map.txt,out=${counts}"
+    "${BINARY}" ${workload_args}
+    OUTPUT_FILE "${stats}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  set(out "")
+  check_run("workload under qemu")
+
+  if(SIZE AND SIZE_FILES)
+    execute_process(COMMAND ${CMAKE_COMMAND} -DSIZE=${SIZE} "-DFILES=${SIZE_FILES}"
+      -DOUT=${size_md} -DTARGET=budget -P ${CMAKE_CURRENT_LIST_DIR}/../../cmake/SizeReport.cmake
+      RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+    set(out "")
+    check_run("size report")
+  endif()
+endif()
+
+set(report_args --counts "${counts}" --stats "${stats}" --title "${TITLE}")
+if(EXISTS "${size_md}")
+  list(APPEND report_args --size "${size_md}")
+endif()
+file(READ "${OUT}/source.txt" source)
+string(STRIP "${source}" source)
+
+if(MODE STREQUAL "run")
+  list(APPEND report_args --md "${OUT}/budget-report.md" --json "${OUT}/budget-report.json")
+elseif(MODE STREQUAL "gates")
+  string(REPLACE "|" ";" extra "${REPORT_ARGS}")
+  list(APPEND report_args --md "${OUT}/budget-gates${SUFFIX}.md"
+       --json "${OUT}/budget-gates${SUFFIX}.json" ${extra})
+elseif(MODE STREQUAL "calibrate")
+  if(NOT source STREQUAL "real")
+    message("BUDGET-SKIP: the real ERS-7 frames (../shared/data/real) are absent")
+    return()
+  endif()
+  list(APPEND report_args --md "${OUT}/budget-calibration.md"
+       --json "${OUT}/budget-calibration.json" --calibrate "${CALIBRATE}")
+else()
+  message(FATAL_ERROR "budget: unknown MODE '${MODE}'")
+endif()
+execute_process(COMMAND "${TOOL}" report ${report_args}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}")
+check_run("report (${MODE}, ${source} frames)")

@@ -1,0 +1,325 @@
+/* Budget plugin for qemu-user (TCG plugin API version 1, as in Debian's qemu 7.2).
+ *
+ * Counts, per pipeline stage and per frame, the guest instructions executed, the loads and
+ * stores, and the misses of an RM7000 cache model (cache_model.h): L1 I, L1 D, L2.
+ *
+ * Stage attribution (docs/budget.md, "Attributing work to stages"): a stage map file, generated
+ * from the guest binary's symbol table (mipsel-linux-gnu-nm) by `aibo_budget stagemap`, lists
+ * function address ranges and the stage each belongs to:
+ *     <start hex> <end hex> <stage>
+ * A translation block takes the stage of the function holding its first instruction (a block
+ * never spans two functions: calls and returns end blocks). Special stages:
+ *     -        inherit: the block counts for the stage that was running (libc/libgcc helpers,
+ *              shared utility code), so memcpy called by segmentation is segmentation's cost;
+ *     @frame   a frame boundary marker function: entering it starts the next frame;
+ *     @dma     memory written while in this stage stands for a device (camera DMA) writing
+ *              behind the caches: those lines are invalidated, not filled, and not counted.
+ * Addresses outside every range inherit too. Nothing is added to the firmware: the markers are
+ * functions of the measuring harness.
+ *
+ * Arguments: -plugin budget_plugin.so,map=<stage map>,out=<counts file>
+ * Output (text, one record per line, read by `aibo_budget report`):
+ *     budget-counts 1
+ *     stage <id> <name>
+ *     count <frame> <stage id> <insns> <loads> <stores> <l1i> <l1d> <l2> <l2 writebacks>
+ * Frame 0 is everything before the first marker (start-up, table loading).
+ *
+ * The plugin is host code and runs single-threaded guests only (the budget workloads are).
+ *
+ * The qemu plugin header is not shipped by Debian; the declarations below follow qemu's public
+ * include/qemu/qemu-plugin.h of the 7.2 release (API version 1).
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <stdbool.h>
+
+#include "cache_model.h"
+
+/* ---- qemu plugin API, version 1 (qemu 7.2) ---- */
+typedef uint64_t qemu_plugin_id_t;
+typedef uint32_t qemu_plugin_meminfo_t;
+struct qemu_plugin_tb;
+struct qemu_plugin_insn;
+typedef struct qemu_info_t qemu_info_t;
+enum qemu_plugin_cb_flags { QEMU_PLUGIN_CB_NO_REGS, QEMU_PLUGIN_CB_R_REGS, QEMU_PLUGIN_CB_RW_REGS };
+enum qemu_plugin_mem_rw { QEMU_PLUGIN_MEM_R = 1, QEMU_PLUGIN_MEM_W, QEMU_PLUGIN_MEM_RW };
+typedef void (*qemu_plugin_vcpu_tb_trans_cb_t)(qemu_plugin_id_t id, struct qemu_plugin_tb* tb);
+typedef void (*qemu_plugin_vcpu_udata_cb_t)(unsigned int vcpu_index, void* userdata);
+typedef void (*qemu_plugin_vcpu_mem_cb_t)(unsigned int vcpu_index, qemu_plugin_meminfo_t info,
+                                          uint64_t vaddr, void* userdata);
+typedef void (*qemu_plugin_udata_cb_t)(qemu_plugin_id_t id, void* userdata);
+
+extern void qemu_plugin_register_vcpu_tb_trans_cb(qemu_plugin_id_t id,
+                                                  qemu_plugin_vcpu_tb_trans_cb_t cb);
+extern void qemu_plugin_register_vcpu_tb_exec_cb(struct qemu_plugin_tb* tb,
+                                                 qemu_plugin_vcpu_udata_cb_t cb,
+                                                 enum qemu_plugin_cb_flags flags, void* userdata);
+extern void qemu_plugin_register_vcpu_mem_cb(struct qemu_plugin_insn* insn,
+                                             qemu_plugin_vcpu_mem_cb_t cb,
+                                             enum qemu_plugin_cb_flags flags,
+                                             enum qemu_plugin_mem_rw rw, void* userdata);
+extern void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id, qemu_plugin_udata_cb_t cb,
+                                           void* userdata);
+extern size_t qemu_plugin_tb_n_insns(const struct qemu_plugin_tb* tb);
+extern struct qemu_plugin_insn* qemu_plugin_tb_get_insn(const struct qemu_plugin_tb* tb,
+                                                        size_t idx);
+extern uint64_t qemu_plugin_insn_vaddr(const struct qemu_plugin_insn* insn);
+extern size_t qemu_plugin_insn_size(const struct qemu_plugin_insn* insn);
+extern unsigned int qemu_plugin_mem_size_shift(qemu_plugin_meminfo_t info);
+extern bool qemu_plugin_mem_is_store(qemu_plugin_meminfo_t info);
+extern void qemu_plugin_outs(const char* string);
+
+__attribute__((visibility("default"))) int qemu_plugin_version = 1;
+
+/* ---- stage map ---- */
+enum { STAGE_INHERIT = -1, STAGE_FRAME = -2, STAGE_DMA = -3 };
+/* Stage names are short identifiers; 64 stages is far more than a pipeline has. */
+#define MAX_STAGES 64
+#define MAX_STAGE_NAME 64
+
+typedef struct range {
+  uint64_t start, end; /* [start, end) */
+  int stage;
+} range;
+
+static range* g_ranges;
+static size_t g_nranges;
+static char g_stage_names[MAX_STAGES][MAX_STAGE_NAME];
+static int g_nstages;
+static int g_dma_stage = -1; /* stage id under which DMA work is reported (never cache-modelled) */
+
+/* Per translation block, computed once at translation. */
+typedef struct tb_info {
+  uint64_t vaddr;
+  uint32_t bytes;
+  uint32_t n_insns;
+  int stage;        /* stage id, or STAGE_INHERIT / STAGE_FRAME / STAGE_DMA */
+  int is_entry;     /* first block of its function (frame markers count only there) */
+} tb_info;
+
+/* ---- counters ---- */
+static cm_hier g_cache;
+static cm_counts* g_counts; /* [frame][stage] */
+static size_t g_frames_cap;
+static size_t g_frame;
+static int g_current; /* running stage id (never negative) */
+static int g_in_dma;
+static char g_out_path[4096];
+
+static int stage_id(const char* name) {
+  int i;
+  for (i = 0; i < g_nstages; ++i) {
+    if (strcmp(g_stage_names[i], name) == 0) return i;
+  }
+  if (g_nstages == MAX_STAGES) return 0; /* folded into "other"; the report says so */
+  snprintf(g_stage_names[g_nstages], MAX_STAGE_NAME, "%s", name);
+  return g_nstages++;
+}
+
+static int cmp_range(const void* a, const void* b) {
+  const range* x = (const range*)a;
+  const range* y = (const range*)b;
+  return x->start < y->start ? -1 : (x->start > y->start ? 1 : 0);
+}
+
+static int load_map(const char* path) {
+  FILE* f = fopen(path, "r");
+  char line[1024];
+  size_t cap = 0;
+  if (!f) return -1;
+  while (fgets(line, sizeof line, f)) {
+    unsigned long long s, e;
+    char name[MAX_STAGE_NAME];
+    int stage;
+    if (line[0] == '#' || sscanf(line, "%llx %llx %63s", &s, &e, name) != 3 || e <= s) continue;
+    if (strcmp(name, "-") == 0) {
+      stage = STAGE_INHERIT;
+    } else if (strcmp(name, "@frame") == 0) {
+      stage = STAGE_FRAME;
+    } else if (strcmp(name, "@dma") == 0) {
+      stage = STAGE_DMA;
+      if (g_dma_stage < 0) g_dma_stage = stage_id("dma");
+    } else {
+      stage = stage_id(name);
+    }
+    if (g_nranges == cap) {
+      cap = cap ? cap * 2 : 1024;
+      g_ranges = (range*)realloc(g_ranges, cap * sizeof(range));
+      if (!g_ranges) {
+        fclose(f);
+        return -1;
+      }
+    }
+    g_ranges[g_nranges].start = s;
+    g_ranges[g_nranges].end = e;
+    g_ranges[g_nranges].stage = stage;
+    ++g_nranges;
+  }
+  fclose(f);
+  qsort(g_ranges, g_nranges, sizeof(range), cmp_range);
+  return 0;
+}
+
+static const range* find_range(uint64_t addr) {
+  size_t lo = 0, hi = g_nranges;
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (g_ranges[mid].start <= addr) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  /* lo is the first range starting after addr; the map has no overlapping ranges (the stage
+   * map generator resolves aliases), so only the one before it can hold addr. */
+  if (lo > 0 && addr < g_ranges[lo - 1].end) return &g_ranges[lo - 1];
+  return NULL;
+}
+
+static cm_counts* counts_at(size_t frame, int stage) {
+  if (frame >= g_frames_cap) {
+    size_t cap = g_frames_cap ? g_frames_cap : 16;
+    cm_counts* n;
+    while (cap <= frame) cap *= 2;
+    n = (cm_counts*)calloc(cap * MAX_STAGES, sizeof(cm_counts));
+    if (!n) abort();
+    if (g_counts) memcpy(n, g_counts, g_frames_cap * MAX_STAGES * sizeof(cm_counts));
+    free(g_counts);
+    g_counts = n;
+    g_frames_cap = cap;
+  }
+  return &g_counts[frame * MAX_STAGES + (size_t)stage];
+}
+
+/* ---- callbacks ---- */
+static void on_tb_exec(unsigned int vcpu, void* udata) {
+  const tb_info* t = (const tb_info*)udata;
+  cm_counts* n;
+  (void)vcpu;
+  if (t->stage == STAGE_FRAME) {
+    if (t->is_entry) ++g_frame;
+    g_in_dma = 0;
+    g_current = stage_id("other");
+  } else if (t->stage == STAGE_DMA) {
+    g_in_dma = 1;
+    g_current = g_dma_stage;
+  } else if (t->stage >= 0) {
+    g_in_dma = 0;
+    g_current = t->stage;
+  }
+  n = counts_at(g_frame, g_current);
+  n->insns += t->n_insns;
+  if (!g_in_dma) cm_hier_fetch(&g_cache, t->vaddr, t->bytes, n);
+}
+
+static void on_mem(unsigned int vcpu, qemu_plugin_meminfo_t info, uint64_t vaddr, void* udata) {
+  uint32_t bytes = 1u << qemu_plugin_mem_size_shift(info);
+  int store = qemu_plugin_mem_is_store(info) ? 1 : 0;
+  cm_counts* n = counts_at(g_frame, g_current);
+  (void)vcpu;
+  (void)udata;
+  if (g_in_dma) {
+    /* The device's writes bypass the caches; the CPU's copy loop is not robot work either. */
+    if (store) cm_hier_invalidate(&g_cache, vaddr, bytes);
+    if (store) {
+      ++n->stores;
+    } else {
+      ++n->loads;
+    }
+    return;
+  }
+  cm_hier_data(&g_cache, vaddr, bytes, store, n);
+}
+
+static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
+  size_t n = qemu_plugin_tb_n_insns(tb);
+  size_t i;
+  tb_info* t;
+  const range* r;
+  uint64_t last_end;
+  (void)id;
+  if (n == 0) return;
+  t = (tb_info*)calloc(1, sizeof(tb_info));
+  if (!t) abort();
+  t->vaddr = qemu_plugin_insn_vaddr(qemu_plugin_tb_get_insn(tb, 0));
+  last_end = qemu_plugin_insn_vaddr(qemu_plugin_tb_get_insn(tb, n - 1)) +
+             qemu_plugin_insn_size(qemu_plugin_tb_get_insn(tb, n - 1));
+  t->bytes = (uint32_t)(last_end - t->vaddr);
+  t->n_insns = (uint32_t)n;
+  r = find_range(t->vaddr);
+  t->stage = r ? r->stage : STAGE_INHERIT;
+  t->is_entry = r ? (r->start == t->vaddr) : 0;
+  /* Translation blocks live as long as the guest; this small record does too. */
+  qemu_plugin_register_vcpu_tb_exec_cb(tb, on_tb_exec, QEMU_PLUGIN_CB_NO_REGS, t);
+  for (i = 0; i < n; ++i) {
+    qemu_plugin_register_vcpu_mem_cb(qemu_plugin_tb_get_insn(tb, i), on_mem,
+                                     QEMU_PLUGIN_CB_NO_REGS, QEMU_PLUGIN_MEM_RW, NULL);
+  }
+}
+
+static void on_guest_exit(qemu_plugin_id_t id, void* udata) {
+  FILE* f = g_out_path[0] ? fopen(g_out_path, "w") : NULL;
+  size_t fr;
+  int s;
+  char line[512];
+  (void)id;
+  (void)udata;
+  if (g_out_path[0] && !f) {
+    qemu_plugin_outs("budget_plugin: cannot write the counts file\n");
+    return;
+  }
+#define EMIT(...)                                  \
+  do {                                             \
+    snprintf(line, sizeof line, __VA_ARGS__);      \
+    if (f) {                                       \
+      fputs(line, f);                              \
+    } else {                                       \
+      qemu_plugin_outs(line);                      \
+    }                                              \
+  } while (0)
+  EMIT("budget-counts 1\n");
+  for (s = 0; s < g_nstages; ++s) EMIT("stage %d %s\n", s, g_stage_names[s]);
+  for (fr = 0; fr <= g_frame && fr < g_frames_cap; ++fr) {
+    for (s = 0; s < g_nstages; ++s) {
+      const cm_counts* n = &g_counts[fr * MAX_STAGES + (size_t)s];
+      if (n->insns == 0 && n->loads == 0 && n->stores == 0) continue;
+      EMIT("count %zu %d %llu %llu %llu %llu %llu %llu %llu\n", fr, s,
+           (unsigned long long)n->insns, (unsigned long long)n->loads,
+           (unsigned long long)n->stores, (unsigned long long)n->l1i_misses,
+           (unsigned long long)n->l1d_misses, (unsigned long long)n->l2_misses,
+           (unsigned long long)n->l2_writebacks);
+    }
+  }
+#undef EMIT
+  if (f) fclose(f);
+}
+
+__attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t id,
+                                                               const qemu_info_t* info, int argc,
+                                                               char** argv) {
+  int i;
+  const char* map = NULL;
+  (void)info;
+  for (i = 0; i < argc; ++i) {
+    if (strncmp(argv[i], "map=", 4) == 0) {
+      map = argv[i] + 4;
+    } else if (strncmp(argv[i], "out=", 4) == 0) {
+      snprintf(g_out_path, sizeof g_out_path, "%s", argv[i] + 4);
+    } else {
+      fprintf(stderr, "budget_plugin: unknown argument '%s'\n", argv[i]);
+      return -1;
+    }
+  }
+  (void)stage_id("other"); /* stage 0: everything not in a named stage */
+  if (map && load_map(map) != 0) {
+    fprintf(stderr, "budget_plugin: cannot read stage map '%s'\n", map);
+    return -1;
+  }
+  if (cm_hier_init_rm7000(&g_cache) != 0) return -1;
+  g_current = 0;
+  qemu_plugin_register_vcpu_tb_trans_cb(id, on_tb_trans);
+  qemu_plugin_register_atexit_cb(id, on_guest_exit, NULL);
+  return 0;
+}
