@@ -1,0 +1,151 @@
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "firmware/vision/run_length.h"
+#include "firmware/vision/segmentation.h"
+#include "firmware/vision/tmap_io.h"
+#include "test_support/alloc_guard.h"
+#include "test_support/golden.h"
+#include "vision_host/vision_host.h"
+
+namespace aibo::vision {
+using test::Digest;
+using test::Golden;
+namespace {
+
+std::unique_ptr<Cube64Nibble> chroma_cube() {
+  auto c = std::make_unique<Cube64Nibble>();
+  c->fill([](std::uint32_t iy, std::uint32_t icb, std::uint32_t icr) {
+    if (icr >= 48) return Label::kPink;    // high Cr
+    if (icb >= 48) return Label::kBlue;    // high Cb
+    if (iy >= 48) return Label::kWhite;
+    if (icr < 16) return Label::kGreen;
+    return Label::kUnknown;
+  });
+  return c;
+}
+
+TEST(FrameView, RejectsBadFrames) {
+  std::vector<std::uint8_t> buf(hal::openr::kFrameBytes, 0);
+  YCbCrFrame f;
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 208, 160, &f), FrameStatus::kOk);
+  EXPECT_EQ(f.row_stride, 6 * 208);
+  EXPECT_EQ(f.cr - f.y, 208);
+  EXPECT_EQ(f.cb - f.y, 416);
+  EXPECT_EQ(openr_frame_view(nullptr, buf.size(), 24, 208, 160, &f), FrameStatus::kNullFrame);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 23, 208, 160, &f), FrameStatus::kWrongType);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size() - 1, 24, 208, 160, &f), FrameStatus::kWrongSize);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 416, 80, &f), FrameStatus::kWrongDimensions);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 0, 160, &f), FrameStatus::kWrongDimensions);
+  EXPECT_EQ(openr_frame_view(buf.data(), 6 * 104 * 80, 24, 104, 80, &f), FrameStatus::kOk);
+}
+
+// ers7-target.md: "a test must prove a pure-Cr stimulus lands where it should". A frame whose Cr
+// band (at +w in each row) is high and whose Cb band (+2w) is neutral must segment as high-Cr.
+TEST(Segmentation, PureCrStimulusLandsOnCr) {
+  host::HostImage img;
+  img.width = 208;
+  img.height = 160;
+  img.y.assign(208 * 160, 100);
+  img.cb.assign(208 * 160, 128);
+  img.cr.assign(208 * 160, 128);
+  for (int x = 0; x < 104; ++x)
+    for (int y = 0; y < 160; ++y) img.cr[static_cast<std::size_t>(y * 208 + x)] = 230;
+  const auto bytes = host::to_openr_frame(img);
+  ASSERT_EQ(bytes[208 + 5], 230);  // OPEN-R: Cr at +w
+  YCbCrFrame f;
+  ASSERT_EQ(openr_frame_view(bytes.data(), bytes.size(), 24, 208, 160, &f), FrameStatus::kOk);
+  auto cube = chroma_cube();
+  auto labels = std::make_unique<LabelImage>();
+  segment_frame(f, *cube, *labels);
+  EXPECT_EQ(labels->at(10, 10), Label::kPink);
+  EXPECT_EQ(labels->at(150, 10), Label::kUnknown);
+  // The tag pixels of the last row are not image data.
+  EXPECT_EQ(labels->at(5, 159), Label::kUnknown);
+  EXPECT_EQ(labels->at(20, 159), Label::kPink);
+}
+
+TEST(Segmentation, FusedPassEqualsSeparatePasses) {
+  host::SceneSpec spec;
+  std::vector<std::uint8_t> truth;
+  const auto img = host::synthetic_scene(spec, &truth);
+  const auto bytes = host::to_openr_frame(img);
+  YCbCrFrame f;
+  ASSERT_EQ(openr_frame_view(bytes.data(), bytes.size(), 24, 208, 160, &f), FrameStatus::kOk);
+  auto cube = chroma_cube();
+  auto a = std::make_unique<LabelImage>();
+  auto b = std::make_unique<LabelImage>();
+  auto ra = std::make_unique<RunList>();
+  auto rb = std::make_unique<RunList>();
+  AIBO_EXPECT_NO_ALLOC(segment_frame(f, *cube, *a));
+  encode_runs(*a, kAllLabels, *ra);
+  AIBO_EXPECT_NO_ALLOC(segment_and_encode(f, *cube, kAllLabels, *b, *rb));
+  EXPECT_EQ(std::memcmp(a->px, b->px, sizeof a->px), 0);
+  ASSERT_EQ(ra->count, rb->count);
+  EXPECT_EQ(std::memcmp(ra->runs, rb->runs, sizeof(aibo::vision::Run) * ra->count), 0);
+  Golden g("vision_segmentation");
+  EXPECT_TRUE(g.blocks("scene_labels", a->px, sizeof a->px, 208 * 16));
+}
+
+// The five real ERS-7 frames through the imported 7general.tm (host: the frames are PNGs).
+TEST(Segmentation, RealErs7FramesThroughTheImportedTable) {
+#if !defined(AIBO_VISION_HAVE_PNG)
+  GTEST_SKIP() << "no PNG reader on this target";
+#else
+  const std::string dir = test::shared_real_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data/real absent";
+  std::vector<std::uint8_t> tm, col;
+  ASSERT_TRUE(host::read_file(dir + "/tekkotsu_ers7/thresholds/7general.tm", &tm));
+  ASSERT_TRUE(host::read_file(dir + "/tekkotsu_ers7/thresholds/default.col", &col));
+  TmapClasses classes;
+  TmapView view;
+  ASSERT_EQ(parse_col(reinterpret_cast<const char*>(col.data()), col.size(), classes),
+            TmapStatus::kOk);
+  ASSERT_EQ(parse_tmap(tm.data(), tm.size(), view), TmapStatus::kOk);
+  const TmapClassMapping mapping[] = {{"green", Label::kGreen},   {"yellow", Label::kYellow},
+                                      {"orange", Label::kOrange}, {"pink", Label::kPink},
+                                      {"blue", Label::kBlue},     {"unsaturated", Label::kWhite}};
+  auto cube = std::make_unique<DefaultCube>();
+  ASSERT_EQ(import_tmap(view, classes, mapping, 6, *cube), TmapStatus::kOk);
+  Golden g("vision_segmentation_real");
+  auto labels = std::make_unique<LabelImage>();
+  for (int i = 1; i <= 5; ++i) {
+    int w = 0, h = 0;
+    std::vector<std::uint8_t> rgb;
+    ASSERT_TRUE(host::read_png_rgb(
+        dir + "/tekkotsu_ers7/images/easytrain_test" + std::to_string(i) + ".png", &w, &h, &rgb));
+    ASSERT_EQ(w, 208);
+    ASSERT_EQ(h, 160);
+    host::HostImage img;
+    img.width = w;
+    img.height = h;
+    for (int p = 0; p < w * h; ++p) {
+      img.y.push_back(rgb[static_cast<std::size_t>(3 * p)]);
+      img.cb.push_back(rgb[static_cast<std::size_t>(3 * p + 1)]);
+      img.cr.push_back(rgb[static_cast<std::size_t>(3 * p + 2)]);
+    }
+    const auto bytes = host::to_openr_frame(img);
+    YCbCrFrame f;
+    ASSERT_EQ(openr_frame_view(bytes.data(), bytes.size(), 24, 208, 160, &f), FrameStatus::kOk);
+    segment_frame(f, *cube, *labels);
+    // The default cube (5 bits of Y) covers the table's 16 Y levels exactly, so segmentation
+    // equals a direct look-up in the .tm table.
+    for (int y = 0; y < 159; ++y)
+      for (int x = 0; x < 208; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y * 208 + x);
+        const std::uint8_t c = tmap_class_at(view, img.y[p], img.cb[p], img.cr[p]);
+        Label want = Label::kUnknown;
+        for (const auto& m : mapping)
+          if (std::string(classes.classes[c].name) == m.class_name) want = m.label;
+        ASSERT_EQ(labels->at(x, y), want) << i << ": " << x << "," << y;
+      }
+    EXPECT_TRUE(g.blocks("easytrain_test" + std::to_string(i), labels->px, sizeof labels->px,
+                         208 * 32));
+  }
+#endif
+}
+
+}  // namespace
+}  // namespace aibo::vision
