@@ -31,6 +31,10 @@ add_subdirectory(fixed_point)
 add_subdirectory(hal)
 add_subdirectory(firmware)
 add_subdirectory(host_sim)
+# Host-built measuring tools for the ERS-7 budget (docs/budget.md): a qemu TCG plugin and the
+# report generator. Built with the host compiler even in the cross builds.
+add_subdirectory(tools/qemu_plugin)
+add_subdirectory(tools/budget)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
