@@ -1,0 +1,1 @@
+aibo_bench(bench_fixed_point SOURCES bench_fixed_point.cpp LIBS aibo_fixed_point)
