@@ -10,6 +10,11 @@ aibo_firmware_library(aibo_fw_vision
     src/frame_view.cpp
     src/run_length.cpp
     src/regions.cpp
+    src/vision_math.cpp
+    src/camera_geometry.cpp
+    src/objects.cpp
+    src/lines.cpp
+    src/vision_frame.cpp
   DEPENDS aibo_hal aibo_fw_runtime)
 
 # Host-side helpers for tests, benchmarks and tools (not firmware): CSV samples, synthetic labelled

@@ -8,3 +8,12 @@ aibo_test(test_vision_tmap SOURCES test_tmap_io.cpp LIBS ${vision_libs})
 aibo_test(test_vision_segmentation SOURCES test_segmentation.cpp LIBS ${vision_libs})
 aibo_test(test_vision_runs_regions SOURCES test_run_length.cpp test_regions.cpp
           LIBS ${vision_libs})
+aibo_test(test_vision_geometry SOURCES test_vision_math.cpp test_camera_geometry.cpp
+          LIBS ${vision_libs})
+aibo_test(test_vision_objects SOURCES test_objects.cpp LIBS ${vision_libs})
+aibo_test(test_vision_lines SOURCES test_lines.cpp LIBS ${vision_libs})
+if(NOT CMAKE_CROSSCOMPILING)
+  find_package(Eigen3 REQUIRED NO_MODULE)
+  target_link_libraries(test_vision_lines PRIVATE Eigen3::Eigen)
+endif()
+aibo_test(test_vision_frame SOURCES test_vision_frame.cpp LIBS ${vision_libs})

@@ -9,6 +9,7 @@ const char* frame_status_name(FrameStatus s) {
     case FrameStatus::kWrongType: return "wrong data type (not YCrCb_HPF)";
     case FrameStatus::kWrongSize: return "byte count does not match the dimensions";
     case FrameStatus::kWrongDimensions: return "dimensions zero or above 208x160";
+    case FrameStatus::kBadParams: return "pipeline parameters out of range";
   }
   return "unknown status";
 }

@@ -27,6 +27,7 @@ enum class FrameStatus : std::uint8_t {
   kWrongType = 2,        // not odataFBK_YCrCb_HPF
   kWrongSize = 3,        // byte count does not match 6 * width * height
   kWrongDimensions = 4,  // zero, or larger than 208x160
+  kBadParams = 5,        // pipeline parameters out of range (vision_frame.h)
 };
 
 const char* frame_status_name(FrameStatus s);

@@ -1,0 +1,106 @@
+// Field-line and border detection on the label image (paper III-B).
+//
+// Scan lines 4 px apart (scan_spacing_px), perpendicular to the horizon so that they stay vertical
+// in the world when the camera rolls, are walked from the bottom of the image upwards. Each stops
+// at its first accepted edge: green then white then green again (within max_line_width_px) is a
+// field line; green then white with no green beyond (a white run of at least
+// min_border_white_px, then any other colour or the image end) is the border. Heuristic filters:
+// at least min_green_px green before the white, and the edge point below the horizon (lines are on
+// the floor). Edge points of neighbouring scan lines are chained when they continue a straight
+// line within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
+// (orthogonal fit: the principal axis of the points' covariance) and kept when the RMS residual is
+// below max_residual_q4. Pairs of lines meeting at more than min_intersection_angle and inside the
+// image (plus a margin) give intersections. Lines and intersections are reported in image
+// coordinates and, through the camera pose, on the floor relative to the robot.
+// Capacities: kMaxScanLines covers the image diagonal at 4 px; kMaxChains, kMaxLines,
+// kMaxIntersections below. Overflow of any of them is flagged in LineResult and drops the extra.
+// Units: pixels Q4, directions Q14 unit vectors, angles micro-radians, floor positions mm.
+#ifndef AIBO_FIRMWARE_VISION_LINES_H
+#define AIBO_FIRMWARE_VISION_LINES_H
+
+#include <cstdint>
+
+#include "firmware/vision/camera_geometry.h"
+#include "firmware/vision/frame_view.h"
+
+namespace aibo::vision {
+
+// The 208x160 diagonal is 263 px; at the smallest spacing allowed (2 px) that is 132 scan lines.
+inline constexpr int kMaxScanLines = 136;
+inline constexpr int kMinScanSpacingPx = 2;
+// One edge point per scan line at most.
+inline constexpr int kMaxEdgePoints = kMaxScanLines;
+// Open chains at a time: a view holds a handful of lines (the paper's fields: at most about six in
+// view); 16 leaves room for noise chains.
+inline constexpr int kMaxChains = 16;
+inline constexpr int kMaxLines = 8;
+inline constexpr int kMaxIntersections = kMaxLines * (kMaxLines - 1) / 2;  // every pair
+
+enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
+
+struct LineParams {
+  std::int32_t scan_spacing_px = 4;
+  std::int32_t min_green_px = 2;
+  std::int32_t max_line_width_px = 16;
+  std::int32_t min_border_white_px = 4;
+  std::int32_t join_tolerance_q4 = 3 * 16;
+  std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
+  std::int32_t min_line_points = 4;
+  std::int32_t max_residual_q4 = 24;  // 1.5 px RMS
+  std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
+  std::int32_t intersection_margin_px = 16;
+  std::int32_t max_ground_range_mm = 6000;
+};
+
+struct EdgePoint {
+  std::int32_t x_q4, y_q4;
+  std::int16_t scan;  // scan-line index
+  LineType type;
+  std::uint8_t reserved;
+};
+
+struct FieldLine {
+  LineType type;
+  std::uint8_t points;
+  bool on_ground;             // both floor end points exist
+  std::uint8_t reserved;
+  std::int32_t dir_x_q14, dir_y_q14;  // unit direction
+  std::int32_t mean_x_q4, mean_y_q4;  // a point on the line (the points' centroid)
+  std::int32_t x0_q4, y0_q4, x1_q4, y1_q4;  // end points (extreme projected points)
+  std::int32_t residual_q4;           // RMS distance of the points from the line
+  std::int32_t ground_x0_mm, ground_y0_mm, ground_x1_mm, ground_y1_mm;
+};
+
+struct LineIntersection {
+  std::uint8_t line_a, line_b;
+  bool on_ground;
+  std::uint8_t reserved;
+  std::int32_t angle_urad;  // between the two lines, 0..pi/2
+  std::int32_t x_q4, y_q4;
+  std::int32_t ground_x_mm, ground_y_mm;
+};
+
+struct LineResult {
+  EdgePoint edges[kMaxEdgePoints];
+  FieldLine lines[kMaxLines];
+  LineIntersection intersections[kMaxIntersections];
+  std::uint16_t edge_count;
+  std::uint8_t scan_lines;
+  std::uint8_t line_count;
+  std::uint8_t intersection_count;
+  bool chains_truncated;
+  bool lines_truncated;
+};
+
+enum class LineStatus : std::uint8_t { kOk = 0, kBadParams = 1 };
+
+// Least-squares line through points (Q4): the orthogonal fit shared by the detector and its tests.
+// Returns false for fewer than two distinct points.
+bool fit_line(const std::int32_t* x_q4, const std::int32_t* y_q4, std::int32_t n, FieldLine* out);
+
+LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& horizon,
+                        const LineParams& params, LineResult& out);
+
+}  // namespace aibo::vision
+
+#endif

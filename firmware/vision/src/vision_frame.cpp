@@ -1,0 +1,60 @@
+#include "firmware/vision/vision_frame.h"
+
+namespace aibo::vision {
+
+FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
+                          std::int32_t width, std::int32_t height, const CameraPose& pose,
+                          const DefaultCube& cube, const VisionParams& params,
+                          VisionWorkspace& ws, FrameResult& out) {
+  out.status = FrameStatus::kOk;
+  out.reserved = 0;
+  out.flags = 0;
+  out.frame_width = 0;
+  out.frame_height = 0;
+  out.run_count = 0;
+  out.region_count = 0;
+  out.horizon = Horizon{};
+  out.objects.count = 0;
+  out.lines.edge_count = 0;
+  out.lines.scan_lines = 0;
+  out.lines.line_count = 0;
+  out.lines.intersection_count = 0;
+  out.lines.chains_truncated = false;
+  out.lines.lines_truncated = false;
+
+  YCbCrFrame f{};
+  const FrameStatus fs = openr_frame_view(data, bytes, data_type, width, height, &f);
+  if (fs != FrameStatus::kOk) {
+    out.status = fs;
+    return fs;
+  }
+  if (params.merge_gap_px < 0 || params.merge_gap_px > kMaxMergeGapPx ||
+      params.camera.fx_q4 <= 0 || params.camera.fy_q4 <= 0) {
+    out.status = FrameStatus::kBadParams;
+    return out.status;
+  }
+  out.frame_width = static_cast<std::uint16_t>(width);
+  out.frame_height = static_cast<std::uint16_t>(height);
+
+  segment_and_encode(f, cube, params.run_mask, ws.labels, ws.runs);
+  form_regions(ws.runs, params.merge_gap_px, ws.regions);
+  out.run_count = ws.runs.count;
+  out.region_count = ws.regions.count;
+  if (ws.runs.truncated) out.flags |= kRunsTruncated;
+  if (ws.regions.truncated) out.flags |= kRegionsTruncated;
+
+  const CameraFrame cam = camera_frame(pose, params.camera);
+  out.horizon = compute_horizon(cam, width);
+  if (!out.horizon.valid) out.flags |= kNoHorizon;
+
+  recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects);
+  if (detect_lines(ws.labels, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
+    out.status = FrameStatus::kBadParams;
+    return out.status;
+  }
+  if (out.lines.chains_truncated) out.flags |= kChainsTruncated;
+  if (out.lines.lines_truncated) out.flags |= kLinesTruncated;
+  return FrameStatus::kOk;
+}
+
+}  // namespace aibo::vision

@@ -1,0 +1,194 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#if defined(AIBO_TARGET_HOST)
+#include <Eigen/Dense>
+#endif
+
+#include "firmware/vision/lines.h"
+#include "label_images.h"
+#include "test_support/alloc_guard.h"
+#include "test_support/golden.h"
+
+namespace aibo::vision {
+using test::Digest;
+using test::Golden;
+namespace {
+
+struct RefFit {
+  double angle, mx, my, rms;
+};
+
+// Orthogonal least squares: the eigenvector of the largest eigenvalue of the scatter matrix.
+RefFit reference_fit(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= n;
+  my /= n;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+    sxy += (x[i] - mx) * (y[i] - my);
+  }
+#if defined(AIBO_TARGET_HOST)
+  Eigen::Matrix2d c;
+  c << sxx, sxy, sxy, syy;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
+  const Eigen::Vector2d dir = es.eigenvectors().col(1);
+  return {std::atan2(dir.y(), dir.x()), mx, my, std::sqrt(std::max(0.0, es.eigenvalues()(0)) / n)};
+#else
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  const double lmin = 0.5 * ((sxx + syy) - std::sqrt((sxx - syy) * (sxx - syy) + 4 * sxy * sxy));
+  return {angle, mx, my, std::sqrt(std::max(0.0, lmin) / n)};
+#endif
+}
+
+double angle_diff(double a, double b) {
+  double d = std::fmod(std::fabs(a - b), 3.14159265358979);
+  return std::min(d, 3.14159265358979 - d);
+}
+
+TEST(Lines, LeastSquaresFitMatchesTheReference) {
+  host::Rng rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 4 + trial % 40;
+    const double ang = (trial * 0.37), x0 = 100, y0 = 80;
+    std::vector<std::int32_t> xs, ys;
+    std::vector<double> xd, yd;
+    for (int i = 0; i < n; ++i) {
+      const double t = (i - n / 2) * 3.0;
+      const double noise = rng.normal(64 * (trial % 3)) / 64.0;  // 0..2 px
+      const double x = x0 + t * std::cos(ang) - noise * std::sin(ang);
+      const double y = y0 + t * std::sin(ang) + noise * std::cos(ang);
+      xs.push_back(static_cast<std::int32_t>(std::lround(x * 16)));
+      ys.push_back(static_cast<std::int32_t>(std::lround(y * 16)));
+      xd.push_back(xs.back() / 16.0);
+      yd.push_back(ys.back() / 16.0);
+    }
+    FieldLine fl{};
+    ASSERT_TRUE(fit_line(xs.data(), ys.data(), n, &fl));
+    const RefFit r = reference_fit(xd, yd);
+    EXPECT_LT(angle_diff(std::atan2(fl.dir_y_q14, fl.dir_x_q14), r.angle), 0.002) << trial;
+    EXPECT_NEAR(fl.mean_x_q4 / 16.0, r.mx, 0.04);
+    EXPECT_NEAR(fl.mean_y_q4 / 16.0, r.my, 0.04);
+    EXPECT_NEAR(fl.residual_q4 / 16.0, r.rms, 0.1) << trial;
+  }
+  std::int32_t one = 5;
+  FieldLine fl{};
+  EXPECT_FALSE(fit_line(&one, &one, 1, &fl));
+  const std::int32_t same[3] = {7, 7, 7};
+  EXPECT_FALSE(fit_line(same, same, 3, &fl));
+}
+
+std::unique_ptr<LabelImage> field_image(int horizon_row) {
+  auto img = blank_image();
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 208; ++x)
+      img->px[y][x] = label_index(y >= horizon_row ? Label::kGreen
+                                  : y >= horizon_row - 12 ? Label::kWhite : Label::kUnknown);
+  return img;
+}
+
+TEST(Lines, FindsAFieldLineAndTheBorder) {
+  // Camera pitched down 10 degrees: horizon near row 50.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  // A field line 4 px thick from (0, 120) to (207, 100).
+  for (int x = 0; x < 208; ++x) {
+    const int yc = 120 - (x * 20) / 207;
+    for (int t = 0; t < 4; ++t) img->px[yc + t][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, cam, hz, LineParams{}, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  // Every scan line stops at the field line (the first edge), so the border is not seen.
+  ASSERT_GE(out->line_count, 1);
+  const FieldLine& l = out->lines[0];
+  EXPECT_EQ(l.type, LineType::kFieldLine);
+  EXPECT_GE(l.points, 40);
+  const double ang = std::atan2(l.dir_y_q14, l.dir_x_q14);
+  EXPECT_LT(angle_diff(ang, std::atan2(-20.0, 207.0)), 0.02);
+  EXPECT_TRUE(l.on_ground);
+  EXPECT_GT(l.ground_x0_mm, 300);
+  // Without the field line only the border remains, above it.
+  auto img2 = field_image(52);
+  ASSERT_EQ(detect_lines(*img2, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);
+  EXPECT_EQ(out->lines[0].type, LineType::kBorder);
+  EXPECT_NEAR(out->lines[0].mean_y_q4 / 16.0, 51.5, 1.0);
+}
+
+TEST(Lines, IntersectionOfTwoLines) {
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = blank_image();
+  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+  // An L: a near-horizontal line across the lower left half and a steep one on the right.
+  for (int x = 0; x < 150; ++x)
+    for (int t = 0; t < 3; ++t) img->px[130 - x / 10 + t][x] = label_index(Label::kWhite);
+  for (int y = 30; y < 118; ++y)
+    for (int t = 0; t < 3; ++t) img->px[y][150 + (118 - y) / 2 + t] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 2);
+  ASSERT_GE(out->intersection_count, 1);
+  const LineIntersection& i = out->intersections[0];
+  EXPECT_NEAR(i.x_q4 / 16.0, 150, 6);
+  EXPECT_NEAR(i.y_q4 / 16.0, 116, 6);
+  EXPECT_GT(i.angle_urad, 900000);
+  Digest d;
+  for (int k = 0; k < out->line_count; ++k) {
+    const FieldLine& l = out->lines[k];
+    d.add_u8(static_cast<std::uint8_t>(l.type)).add_u8(l.points).add_i32(l.dir_x_q14);
+    d.add_i32(l.dir_y_q14).add_i32(l.mean_x_q4).add_i32(l.mean_y_q4).add_i32(l.residual_q4);
+    d.add_i32(l.ground_x0_mm).add_i32(l.ground_y0_mm).add_i32(l.ground_x1_mm).add_i32(l.ground_y1_mm);
+  }
+  for (int k = 0; k < out->intersection_count; ++k) {
+    const LineIntersection& x = out->intersections[k];
+    d.add_i32(x.x_q4).add_i32(x.y_q4).add_i32(x.angle_urad).add_i32(x.ground_x_mm).add_i32(x.ground_y_mm);
+  }
+  Golden g("vision_lines");
+  EXPECT_TRUE(g.digest("l_shape", d));
+}
+
+TEST(Lines, RolledCameraScansAlongTheRoll) {
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 200000}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  ASSERT_NE(hz.up_x_q14, 0);
+  auto img = blank_image();
+  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+  for (int x = 0; x < 208; ++x)
+    for (int t = 0; t < 3; ++t) img->px[125 + t][x] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);
+  EXPECT_LT(angle_diff(std::atan2(out->lines[0].dir_y_q14, out->lines[0].dir_x_q14), 0), 0.02);
+}
+
+TEST(Lines, BadParamsAndNoiseAreHandled) {
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto out = std::make_unique<LineResult>();
+  LineParams bad;
+  bad.scan_spacing_px = 1;
+  auto img = make_random(3, 200);
+  EXPECT_EQ(detect_lines(*img, cam, hz, bad, *out), LineStatus::kBadParams);
+  EXPECT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_LE(out->line_count, kMaxLines);
+  auto cb = make_checkerboard(1, Label::kGreen, Label::kWhite);
+  EXPECT_EQ(detect_lines(*cb, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_LE(out->edge_count, out->scan_lines);
+}
+
+}  // namespace
+}  // namespace aibo::vision
