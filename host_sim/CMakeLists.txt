@@ -1,8 +1,36 @@
-# Host simulator of the robot in its world. See docs/ARCHITECTURE.md.
-# The core is built for every target (determinism digests on all of them); the command line and
-# image I/O only when AIBO_BUILD_SIM_TOOLS is on (host builds).
+# Host simulator of the robot in its world. See docs/simulator.md and docs/ARCHITECTURE.md.
+#
+# aibo_sim_core (world model and files, illumination, camera and sensor model, renderer with
+# ground truth, robot walking model, simulator clock) is built for every target: its golden
+# digests are checked on the host, the ERS-7 and the big-endian MIPS build alike, so it uses only
+# deterministic arithmetic (det_math.h). Image I/O and the command line are host tools.
+add_library(aibo_sim_core STATIC
+  src/det_math.cpp
+  src/json.cpp
+  src/world.cpp
+  src/world_file.cpp
+  src/lighting.cpp
+  src/camera.cpp
+  src/renderer.cpp
+  src/robot.cpp
+  src/simulator.cpp)
+target_include_directories(aibo_sim_core PUBLIC include)
+target_link_libraries(aibo_sim_core PUBLIC aibo_hal PRIVATE aibo_common_flags)
+target_compile_options(aibo_sim_core PRIVATE ${AIBO_WARNINGS})
+# Where the shipped scenarios live (tests and tools find them here; --scenario-dir overrides).
+target_compile_definitions(aibo_sim_core PUBLIC
+  AIBO_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
 if(AIBO_BUILD_SIM_TOOLS)
-  add_executable(aibo-sim aibo_sim_main.cpp)
-  target_link_libraries(aibo-sim PRIVATE aibo_hal_sim aibo_fw_runtime aibo_common_flags)
+  find_package(PNG REQUIRED)
+  find_package(JPEG REQUIRED)
+  add_library(aibo_sim_io STATIC tools/image_io.cpp)
+  target_include_directories(aibo_sim_io PUBLIC tools)
+  target_link_libraries(aibo_sim_io PUBLIC aibo_sim_core PRIVATE PNG::PNG JPEG::JPEG aibo_common_flags)
+  target_compile_options(aibo_sim_io PRIVATE ${AIBO_WARNINGS})
+
+  add_executable(aibo-sim tools/aibo_sim_main.cpp)
+  target_link_libraries(aibo-sim PRIVATE aibo_sim_io aibo_sim_core aibo_hal_sim aibo_fw_runtime
+                        aibo_common_flags)
   target_compile_options(aibo-sim PRIVATE ${AIBO_WARNINGS})
 endif()

@@ -1,0 +1,13 @@
+# The simulator core on every target (determinism goldens, world files, camera, robot); the
+# command line and image I/O on the host only.
+aibo_test(test_host_sim
+  SOURCES test_det_math.cpp test_world_file.cpp test_camera_robot.cpp test_renderer.cpp
+  LIBS aibo_sim_core)
+if(AIBO_BUILD_SIM_TOOLS)
+  aibo_test(test_host_sim_tools
+    SOURCES test_cli.cpp test_image_io.cpp
+    LIBS aibo_sim_io aibo_sim_core)
+  target_compile_definitions(test_host_sim_tools PRIVATE
+    AIBO_SIM_EXE="$<TARGET_FILE:aibo-sim>" AIBO_SIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(test_host_sim_tools aibo-sim)
+endif()
