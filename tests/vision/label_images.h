@@ -40,7 +40,7 @@ inline std::unique_ptr<LabelImage> make_random(std::uint32_t seed, int noise_per
   host::Rng rng(seed);
   auto img = blank_image(w, h);
   const Label palette[] = {Label::kGreen, Label::kOrange, Label::kPink, Label::kYellow,
-                           Label::kWhite, Label::kBlue, Label::kRed};
+                           Label::kWhite, Label::kBlue,   Label::kRed};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) img->px[y][x] = label_index(Label::kGreen);
   for (int b = 0; b < 40; ++b) {
@@ -48,13 +48,15 @@ inline std::unique_ptr<LabelImage> make_random(std::uint32_t seed, int noise_per
     const int cx = rng.uniform(0, w - 1), cy = rng.uniform(0, h - 1), r = rng.uniform(1, 20);
     for (int y = cy - r; y <= cy + r; ++y)
       for (int x = cx - r; x <= cx + r; ++x)
-        if (x >= 0 && y >= 0 && x < w && y < h && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r)
+        if (x >= 0 && y >= 0 && x < w && y < h &&
+            (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r)
           img->px[y][x] = label_index(l);
   }
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       if (rng.uniform(0, 999) < noise_per_mille)
-        img->px[y][x] = label_index(label_from_index(static_cast<std::uint32_t>(rng.uniform(0, 8))));
+        img->px[y][x] =
+            label_index(label_from_index(static_cast<std::uint32_t>(rng.uniform(0, 8))));
   return img;
 }
 

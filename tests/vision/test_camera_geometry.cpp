@@ -33,8 +33,9 @@ TEST(CameraGeometry, TiltMovesTheHorizonUpAndRollTiltsIt) {
   const CameraFrame down = camera_frame(CameraPose{urad(-10), 0, 0, 0, 0}, m);
   const Horizon h = compute_horizon(down, 208);
   // Pitched down by 10 degrees: the horizon is fy * tan(10 deg) above the centre row.
-  EXPECT_NEAR(h.v_at_left_q4 / 16.0, m.cy_q4 / 16.0 - 200.333 * std::tan(10 * kDeg) -
-                                         (0 - 102.689) * 0 /* no roll */, 0.3);
+  EXPECT_NEAR(h.v_at_left_q4 / 16.0,
+              m.cy_q4 / 16.0 - 200.333 * std::tan(10 * kDeg) - (0 - 102.689) * 0 /* no roll */,
+              0.3);
   const CameraFrame rolled = camera_frame(CameraPose{0, 0, 0, 0, urad(10)}, m);
   const Horizon r = compute_horizon(rolled, 208);
   ASSERT_TRUE(r.valid);
@@ -44,7 +45,8 @@ TEST(CameraGeometry, TiltMovesTheHorizonUpAndRollTiltsIt) {
   // The scan direction stays perpendicular to the horizon.
   EXPECT_NEAR(r.up_x_q14 * 208.0 * 16 + r.up_y_q14 * (r.v_at_right_q4 - r.v_at_left_q4), 0,
               16384.0 * 16 * 2);
-  const CameraFrame straight_down = camera_frame(CameraPose{urad(-75), 0, urad(-15), urad(0), 0}, m);
+  const CameraFrame straight_down =
+      camera_frame(CameraPose{urad(-75), 0, urad(-15), urad(0), 0}, m);
   EXPECT_FALSE(compute_horizon(straight_down, 208).valid);  // 75 + 15 degrees: straight down
 }
 
@@ -54,17 +56,20 @@ TEST(CameraGeometry, GroundProjectionAgainstDoubleReference) {
   const CameraFrame cam = camera_frame(pose, m);
   // Double reference of the same chain.
   auto Rx = [](double a, double v[3]) {
-    const double y = v[1] * std::cos(a) - v[2] * std::sin(a), z = v[1] * std::sin(a) + v[2] * std::cos(a);
+    const double y = v[1] * std::cos(a) - v[2] * std::sin(a),
+                 z = v[1] * std::sin(a) + v[2] * std::cos(a);
     v[1] = y;
     v[2] = z;
   };
   auto Ry = [](double a, double v[3]) {
-    const double x = v[0] * std::cos(a) + v[2] * std::sin(a), z = -v[0] * std::sin(a) + v[2] * std::cos(a);
+    const double x = v[0] * std::cos(a) + v[2] * std::sin(a),
+                 z = -v[0] * std::sin(a) + v[2] * std::cos(a);
     v[0] = x;
     v[2] = z;
   };
   auto Rz = [](double a, double v[3]) {
-    const double x = v[0] * std::cos(a) - v[1] * std::sin(a), y = v[0] * std::sin(a) + v[1] * std::cos(a);
+    const double x = v[0] * std::cos(a) - v[1] * std::sin(a),
+                 y = v[0] * std::sin(a) + v[1] * std::cos(a);
     v[0] = x;
     v[1] = y;
   };

@@ -68,7 +68,8 @@ TEST(CubeIo, RefusesBadBuffersAndKeepsThePreviousMap) {
     EXPECT_EQ(load_cube(b.data(), b.size(), *target), want) << cube_io_status_name(want);
     EXPECT_TRUE(same(*target, *good));
   };
-  expect_refused(std::vector<std::uint8_t>(buf.begin(), buf.begin() + 10), CubeIoStatus::kTruncated);
+  expect_refused(std::vector<std::uint8_t>(buf.begin(), buf.begin() + 10),
+                 CubeIoStatus::kTruncated);
   expect_refused(std::vector<std::uint8_t>(buf.begin(), buf.end() - 1), CubeIoStatus::kTruncated);
   auto longer = buf;
   longer.push_back(0);

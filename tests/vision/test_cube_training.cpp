@@ -51,10 +51,13 @@ TEST(CubeTraining, NearestNeighbourFillsAroundALabelledCell) {
   ASSERT_EQ(train_grid(s, 2, p, *ws), TrainStatus::kOk);
   EXPECT_EQ(ws->labelled_cells, 2u);
   // Cells within radius 2 of the pink cell (25,25,25) are pink, farther ones unknown.
-  EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 100, 100, 100)], label_index(Label::kPink));
-  EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 104, 104, 100)], label_index(Label::kPink));
+  EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 100, 100, 100)],
+            label_index(Label::kPink));
+  EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 104, 104, 100)],
+            label_index(Label::kPink));
   EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 108, 104, 100)], 0);
-  EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 100, 100, 136)], label_index(Label::kBlue));
+  EXPECT_EQ(ws->grid_label[train_grid_cell(TrainSpace::kYCbCr, 100, 100, 136)],
+            label_index(Label::kBlue));
 }
 
 // Synthetic pixels around the ERS-7 patch statistics: train on one draw, test on another.

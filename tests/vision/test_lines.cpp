@@ -92,8 +92,9 @@ std::unique_ptr<LabelImage> field_image(int horizon_row) {
   auto img = blank_image();
   for (int y = 0; y < 160; ++y)
     for (int x = 0; x < 208; ++x)
-      img->px[y][x] = label_index(y >= horizon_row ? Label::kGreen
-                                  : y >= horizon_row - 12 ? Label::kWhite : Label::kUnknown);
+      img->px[y][x] = label_index(y >= horizon_row        ? Label::kGreen
+                                  : y >= horizon_row - 12 ? Label::kWhite
+                                                          : Label::kUnknown);
   return img;
 }
 
@@ -151,11 +152,18 @@ TEST(Lines, IntersectionOfTwoLines) {
     const FieldLine& l = out->lines[k];
     d.add_u8(static_cast<std::uint8_t>(l.type)).add_u8(l.points).add_i32(l.dir_x_q14);
     d.add_i32(l.dir_y_q14).add_i32(l.mean_x_q4).add_i32(l.mean_y_q4).add_i32(l.residual_q4);
-    d.add_i32(l.ground_x0_mm).add_i32(l.ground_y0_mm).add_i32(l.ground_x1_mm).add_i32(l.ground_y1_mm);
+    d.add_i32(l.ground_x0_mm)
+        .add_i32(l.ground_y0_mm)
+        .add_i32(l.ground_x1_mm)
+        .add_i32(l.ground_y1_mm);
   }
   for (int k = 0; k < out->intersection_count; ++k) {
     const LineIntersection& x = out->intersections[k];
-    d.add_i32(x.x_q4).add_i32(x.y_q4).add_i32(x.angle_urad).add_i32(x.ground_x_mm).add_i32(x.ground_y_mm);
+    d.add_i32(x.x_q4)
+        .add_i32(x.y_q4)
+        .add_i32(x.angle_urad)
+        .add_i32(x.ground_x_mm)
+        .add_i32(x.ground_y_mm);
   }
   Golden g("vision_lines");
   EXPECT_TRUE(g.digest("l_shape", d));

@@ -25,7 +25,8 @@ struct Scene {
   void disc(int cx, int cy, int r, Label l) {
     for (int y = cy - r; y <= cy + r; ++y)
       for (int x = cx - r; x <= cx + r; ++x)
-        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r && x >= 0 && y >= 0 && x < 208 && y < 160)
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r && x >= 0 && y >= 0 && x < 208 &&
+            y < 160)
           img->px[y][x] = label_index(l);
   }
   ObjectList recognise(std::int32_t tilt = kTilt10Down) {
@@ -91,8 +92,8 @@ TEST(Objects, BallBeaconGoalAndRobot) {
 
 TEST(Objects, AspectConformityGivesTheProbability) {
   Scene s;
-  s.box(160, 10, 175, 21, Label::kBlue);   // 16 wide, 12 high
-  s.box(160, 22, 175, 33, Label::kPink);   // beacon 16 x 24: aspect 1.5
+  s.box(160, 10, 175, 21, Label::kBlue);  // 16 wide, 12 high
+  s.box(160, 22, 175, 33, Label::kPink);  // beacon 16 x 24: aspect 1.5
   const ObjectList l = s.recognise();
   const VisionObject* b = find(l, ObjectType::kBeaconBlueOverPink);
   ASSERT_NE(b, nullptr);
@@ -101,8 +102,8 @@ TEST(Objects, AspectConformityGivesTheProbability) {
 
 TEST(Objects, HorizonAndShapeConstraintsRejectSpuriousRegions) {
   Scene s;
-  s.disc(100, 15, 8, Label::kOrange);     // "ball" far above the horizon: a person's shirt
-  s.box(10, 100, 60, 101, Label::kPink);  // a thin pink strip, no partner
+  s.disc(100, 15, 8, Label::kOrange);         // "ball" far above the horizon: a person's shirt
+  s.box(10, 100, 60, 101, Label::kPink);      // a thin pink strip, no partner
   s.box(120, 120, 121, 150, Label::kYellow);  // a thin yellow stick: too sparse for a goal? aspect
   const ObjectList l = s.recognise();
   EXPECT_EQ(find(l, ObjectType::kBall), nullptr);

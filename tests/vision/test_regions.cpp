@@ -191,7 +191,8 @@ TEST(Regions, CentroidAndDensity) {
   EXPECT_EQ(r.y_max, 19);
   // Centroid x = (10 * (30 + ... + 49) - 30) / 199 = 7870 / 199 = 39.55 -> Q4 633.
   EXPECT_EQ(r.centroid_x_q4, 633);
-  EXPECT_EQ(r.centroid_y_q4, ((10 * 19 + 20 * (11 + 12 + 13 + 14 + 15 + 16 + 17 + 18 + 19)) * 16 + 99) / 199);
+  EXPECT_EQ(r.centroid_y_q4,
+            ((10 * 19 + 20 * (11 + 12 + 13 + 14 + 15 + 16 + 17 + 18 + 19)) * 16 + 99) / 199);
 }
 
 TEST(Regions, PoolOverflowIsReportedAndKeptRegionsStayRight) {

@@ -18,8 +18,8 @@ namespace {
 std::unique_ptr<Cube64Nibble> chroma_cube() {
   auto c = std::make_unique<Cube64Nibble>();
   c->fill([](std::uint32_t iy, std::uint32_t icb, std::uint32_t icr) {
-    if (icr >= 48) return Label::kPink;    // high Cr
-    if (icb >= 48) return Label::kBlue;    // high Cb
+    if (icr >= 48) return Label::kPink;  // high Cr
+    if (icb >= 48) return Label::kBlue;  // high Cb
     if (iy >= 48) return Label::kWhite;
     if (icr < 16) return Label::kGreen;
     return Label::kUnknown;
@@ -36,9 +36,12 @@ TEST(FrameView, RejectsBadFrames) {
   EXPECT_EQ(f.cb - f.y, 416);
   EXPECT_EQ(openr_frame_view(nullptr, buf.size(), 24, 208, 160, &f), FrameStatus::kNullFrame);
   EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 23, 208, 160, &f), FrameStatus::kWrongType);
-  EXPECT_EQ(openr_frame_view(buf.data(), buf.size() - 1, 24, 208, 160, &f), FrameStatus::kWrongSize);
-  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 416, 80, &f), FrameStatus::kWrongDimensions);
-  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 0, 160, &f), FrameStatus::kWrongDimensions);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size() - 1, 24, 208, 160, &f),
+            FrameStatus::kWrongSize);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 416, 80, &f),
+            FrameStatus::kWrongDimensions);
+  EXPECT_EQ(openr_frame_view(buf.data(), buf.size(), 24, 0, 160, &f),
+            FrameStatus::kWrongDimensions);
   EXPECT_EQ(openr_frame_view(buf.data(), 6 * 104 * 80, 24, 104, 80, &f), FrameStatus::kOk);
 }
 
@@ -141,8 +144,8 @@ TEST(Segmentation, RealErs7FramesThroughTheImportedTable) {
           if (std::string(classes.classes[c].name) == m.class_name) want = m.label;
         ASSERT_EQ(labels->at(x, y), want) << i << ": " << x << "," << y;
       }
-    EXPECT_TRUE(g.blocks("easytrain_test" + std::to_string(i), labels->px, sizeof labels->px,
-                         208 * 32));
+    EXPECT_TRUE(
+        g.blocks("easytrain_test" + std::to_string(i), labels->px, sizeof labels->px, 208 * 32));
   }
 #endif
 }

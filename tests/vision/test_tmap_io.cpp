@@ -111,10 +111,10 @@ TEST(Tmap, ImportSamplesTheTableAndExportRoundTrips) {
   EXPECT_EQ(ours.count, kLabelCount);
   TmapView v2;
   ASSERT_EQ(parse_tmap(out.data(), n, v2), TmapStatus::kOk);
-  const TmapClassMapping identity[] = {{"pink", Label::kPink},     {"yellow", Label::kYellow},
-                                       {"blue", Label::kBlue},     {"orange", Label::kOrange},
-                                       {"red", Label::kRed},       {"dark_blue", Label::kDarkBlue},
-                                       {"white", Label::kWhite},   {"green", Label::kGreen}};
+  const TmapClassMapping identity[] = {{"pink", Label::kPink},   {"yellow", Label::kYellow},
+                                       {"blue", Label::kBlue},   {"orange", Label::kOrange},
+                                       {"red", Label::kRed},     {"dark_blue", Label::kDarkBlue},
+                                       {"white", Label::kWhite}, {"green", Label::kGreen}};
   auto back = std::make_unique<Cube16Y64Byte>();
   ASSERT_EQ(import_tmap(v2, ours, identity, 8, *back), TmapStatus::kOk);
   EXPECT_EQ(std::memcmp(back->dense_bytes(), cube->dense_bytes(), Cube16Y64Byte::kBytes), 0);

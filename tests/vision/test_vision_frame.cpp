@@ -55,7 +55,8 @@ TEST_F(VisionFrame, WholeFrameOnASyntheticScene) {
   // Segmentation against the scene's ground truth.
   std::size_t ok = 0, n = 0;
   for (int y = 0; y < 159; ++y)
-    for (int x = 0; x < 208; ++x, ++n) ok += ws->labels.px[y][x] == truth[static_cast<std::size_t>(y * 208 + x)];
+    for (int x = 0; x < 208; ++x, ++n)
+      ok += ws->labels.px[y][x] == truth[static_cast<std::size_t>(y * 208 + x)];
   std::printf("segmentation %.2f %%, runs %u, regions %u, objects %u, lines %u, intersections %u\n",
               100.0 * ok / n, out->run_count, out->region_count, out->objects.count,
               out->lines.line_count, out->lines.intersection_count);
@@ -88,13 +89,18 @@ TEST_F(VisionFrame, WholeFrameOnASyntheticScene) {
   Digest regions;
   for (int i = 0; i < ws->regions.count; ++i) {
     const Region& r = ws->regions.regions[i];
-    regions.add_u16(r.pixels).add_u16(r.centroid_x_q4).add_u16(r.centroid_y_q4).add_u16(r.density_q8);
+    regions.add_u16(r.pixels)
+        .add_u16(r.centroid_x_q4)
+        .add_u16(r.centroid_y_q4)
+        .add_u16(r.density_q8);
     regions.add_u8(r.x_min).add_u8(r.y_min).add_u8(r.x_max).add_u8(r.y_max).add_u8(r.label);
   }
   EXPECT_TRUE(g.digest("regions", regions));
   Digest horizon;
   horizon.add_bool(out->horizon.valid).add_i32(out->horizon.v_at_left_q4);
-  horizon.add_i32(out->horizon.v_at_right_q4).add_i32(out->horizon.up_x_q14).add_i32(out->horizon.up_y_q14);
+  horizon.add_i32(out->horizon.v_at_right_q4)
+      .add_i32(out->horizon.up_x_q14)
+      .add_i32(out->horizon.up_y_q14);
   EXPECT_TRUE(g.digest("horizon", horizon));
   Digest objects;
   for (int i = 0; i < out->objects.count; ++i) {
@@ -106,12 +112,16 @@ TEST_F(VisionFrame, WholeFrameOnASyntheticScene) {
   EXPECT_TRUE(g.digest("objects", objects));
   Digest lines;
   for (int i = 0; i < out->lines.edge_count; ++i)
-    lines.add_i32(out->lines.edges[i].x_q4).add_i32(out->lines.edges[i].y_q4).add_u8(
-        static_cast<std::uint8_t>(out->lines.edges[i].type));
+    lines.add_i32(out->lines.edges[i].x_q4)
+        .add_i32(out->lines.edges[i].y_q4)
+        .add_u8(static_cast<std::uint8_t>(out->lines.edges[i].type));
   for (int i = 0; i < out->lines.line_count; ++i) {
     const FieldLine& l = out->lines.lines[i];
     lines.add_i32(l.dir_x_q14).add_i32(l.dir_y_q14).add_i32(l.mean_x_q4).add_i32(l.mean_y_q4);
-    lines.add_i32(l.ground_x0_mm).add_i32(l.ground_y0_mm).add_i32(l.ground_x1_mm).add_i32(l.ground_y1_mm);
+    lines.add_i32(l.ground_x0_mm)
+        .add_i32(l.ground_y0_mm)
+        .add_i32(l.ground_x1_mm)
+        .add_i32(l.ground_y1_mm);
   }
   for (int i = 0; i < out->lines.intersection_count; ++i) {
     const LineIntersection& x = out->lines.intersections[i];

@@ -16,7 +16,8 @@ TEST(VisionMath, SinCosAgainstCmath) {
   for (std::int64_t a = -8000000; a <= 8000000; a += 1237) {
     const auto ai = static_cast<std::int32_t>(a);
     const double s = sin_q14(ai) / 16384.0, c = cos_q14(ai) / 16384.0;
-    max_err = std::max({max_err, std::fabs(s - std::sin(a * 1e-6)), std::fabs(c - std::cos(a * 1e-6))});
+    max_err =
+        std::max({max_err, std::fabs(s - std::sin(a * 1e-6)), std::fabs(c - std::cos(a * 1e-6))});
     d.add_i32(sin_q14(ai)).add_i32(cos_q14(ai));
   }
   EXPECT_LT(max_err, 1.0 / 16384 + 2e-5);

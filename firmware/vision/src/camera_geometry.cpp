@@ -108,7 +108,8 @@ std::int32_t ray_up_component(const CameraFrame& cam, std::int32_t u_q4, std::in
 }
 
 Horizon compute_horizon(const CameraFrame& cam, std::int32_t width) {
-  // up(u, v) = R20 - R21 * (u - cx) / fx - R22 * (v - cy) / fy = 0  =>  v = cy + fy (R20 - R21 xr) / R22.
+  // up(u, v) = R20 - R21 * (u - cx) / fx - R22 * (v - cy) / fy = 0  =>  v = cy + fy (R20 - R21 xr)
+  // / R22.
   Horizon hz{};
   const CameraModel& m = cam.model;
   const std::int64_t r20 = cam.rot_q14[2][0], r21 = cam.rot_q14[2][1], r22 = cam.rot_q14[2][2];
@@ -150,8 +151,10 @@ bool pixel_to_ground(const CameraFrame& cam, std::int32_t u_q4, std::int32_t v_q
   pixel_ray(cam, u_q4, v_q4, d);
   if (d[2] >= 0 || cam.pos_dmm[2] <= 0) return false;
   // p = pos + t d with t = -pos_z / d_z; in 1/10 mm.
-  const std::int64_t gx = cam.pos_dmm[0] + div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[0], -d[2]);
-  const std::int64_t gy = cam.pos_dmm[1] + div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[1], -d[2]);
+  const std::int64_t gx =
+      cam.pos_dmm[0] + div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[0], -d[2]);
+  const std::int64_t gy =
+      cam.pos_dmm[1] + div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[1], -d[2]);
   const std::int64_t lim = static_cast<std::int64_t>(max_range_mm) * 10;
   if (gx > lim || gx < -lim || gy > lim || gy < -lim) return false;
   *x_mm = static_cast<std::int32_t>(div_round(gx, 10));
@@ -173,12 +176,15 @@ void position_from_size(const CameraFrame& cam, std::int32_t u_q4, std::int32_t 
   if (size_px_q4 <= 0 || size_mm <= 0) return;
   // Depth along the optical axis: f * size / size_px (f and size_px both Q4). The head ray has
   // forward component 1, so the object sits at depth * ray; capped at 100 m.
-  std::int64_t depth_mm = div_round(static_cast<std::int64_t>(cam.model.fy_q4) * size_mm, size_px_q4);
+  std::int64_t depth_mm =
+      div_round(static_cast<std::int64_t>(cam.model.fy_q4) * size_mm, size_px_q4);
   if (depth_mm > 100000) depth_mm = 100000;
   std::int32_t d[3];
   pixel_ray(cam, u_q4, v_q4, d);
-  *x_mm = static_cast<std::int32_t>(div_round(cam.pos_dmm[0], 10) + div_round(depth_mm * d[0], kOneQ14));
-  *y_mm = static_cast<std::int32_t>(div_round(cam.pos_dmm[1], 10) + div_round(depth_mm * d[1], kOneQ14));
+  *x_mm = static_cast<std::int32_t>(div_round(cam.pos_dmm[0], 10) +
+                                    div_round(depth_mm * d[0], kOneQ14));
+  *y_mm = static_cast<std::int32_t>(div_round(cam.pos_dmm[1], 10) +
+                                    div_round(depth_mm * d[1], kOneQ14));
 }
 
 }  // namespace aibo::vision

@@ -4,16 +4,26 @@ namespace aibo::vision {
 
 const char* cube_io_status_name(CubeIoStatus s) {
   switch (s) {
-    case CubeIoStatus::kOk: return "ok";
-    case CubeIoStatus::kTruncated: return "truncated";
-    case CubeIoStatus::kBadMagic: return "not a colour cube (bad magic)";
-    case CubeIoStatus::kUnsupportedVersion: return "unsupported version";
-    case CubeIoStatus::kFormatMismatch: return "resolution or packing differ";
-    case CubeIoStatus::kLabelSetMismatch: return "label set differs";
-    case CubeIoStatus::kBadPayloadSize: return "payload size wrong for the format";
-    case CubeIoStatus::kChecksumMismatch: return "checksum mismatch (corrupt)";
-    case CubeIoStatus::kBadContent: return "cell value out of range";
-    case CubeIoStatus::kBufferTooSmall: return "output buffer too small";
+    case CubeIoStatus::kOk:
+      return "ok";
+    case CubeIoStatus::kTruncated:
+      return "truncated";
+    case CubeIoStatus::kBadMagic:
+      return "not a colour cube (bad magic)";
+    case CubeIoStatus::kUnsupportedVersion:
+      return "unsupported version";
+    case CubeIoStatus::kFormatMismatch:
+      return "resolution or packing differ";
+    case CubeIoStatus::kLabelSetMismatch:
+      return "label set differs";
+    case CubeIoStatus::kBadPayloadSize:
+      return "payload size wrong for the format";
+    case CubeIoStatus::kChecksumMismatch:
+      return "checksum mismatch (corrupt)";
+    case CubeIoStatus::kBadContent:
+      return "cell value out of range";
+    case CubeIoStatus::kBufferTooSmall:
+      return "output buffer too small";
   }
   return "unknown status";
 }

@@ -11,9 +11,10 @@ constexpr std::uint32_t grid_index(std::uint32_t i0, std::uint32_t i1, std::uint
   return (i0 << (2 * kTrainGridBits)) | (i1 << kTrainGridBits) | i2;
 }
 constexpr std::uint32_t clamp_bin(std::int32_t v) {
-  return static_cast<std::uint32_t>(v < 0 ? 0 : v >= static_cast<std::int32_t>(kTrainGridSide)
-                                                    ? static_cast<std::int32_t>(kTrainGridSide) - 1
-                                                    : v);
+  return static_cast<std::uint32_t>(v < 0 ? 0
+                                    : v >= static_cast<std::int32_t>(kTrainGridSide)
+                                        ? static_cast<std::int32_t>(kTrainGridSide) - 1
+                                        : v);
 }
 }  // namespace
 
@@ -52,8 +53,8 @@ TrainStatus train_grid(const LabelledSample* samples, std::size_t n, const Train
     for (std::uint32_t c = 0; c < kTrainGridCells; ++c) ws.count[c] = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (label_index(samples[i].label) != l) continue;
-      const std::uint32_t c = train_grid_cell(params.space, samples[i].y, samples[i].cb,
-                                              samples[i].cr);
+      const std::uint32_t c =
+          train_grid_cell(params.space, samples[i].y, samples[i].cb, samples[i].cr);
       ws.count[c] = sat_add(ws.count[c], 1);
       any = true;
     }
@@ -78,10 +79,12 @@ TrainStatus train_grid(const LabelledSample* samples, std::size_t n, const Train
     for (std::uint32_t c = 0; c < kTrainGridCells; ++c) {
       if (ws.sample_count[c] == 0 || ws.sample_label[c] != l) continue;
       any = true;
-      const std::uint32_t w0 =
-          ws.sample_count[c] < params.count_weight_cap ? ws.sample_count[c] : params.count_weight_cap;
+      const std::uint32_t w0 = ws.sample_count[c] < params.count_weight_cap
+                                   ? ws.sample_count[c]
+                                   : params.count_weight_cap;
       const std::int32_t c0 = static_cast<std::int32_t>(c >> (2 * kTrainGridBits));
-      const std::int32_t c1 = static_cast<std::int32_t>((c >> kTrainGridBits) & (kTrainGridSide - 1));
+      const std::int32_t c1 =
+          static_cast<std::int32_t>((c >> kTrainGridBits) & (kTrainGridSide - 1));
       const std::int32_t c2 = static_cast<std::int32_t>(c & (kTrainGridSide - 1));
       for (std::int32_t d0 = -r; d0 <= r; ++d0) {
         const std::int32_t i0 = c0 + d0;
@@ -96,9 +99,9 @@ TrainStatus train_grid(const LabelledSample* samples, std::size_t n, const Train
             if (i2 < 0 || i2 >= side) continue;
             const std::int32_t dist = r - r2 + (d2 < 0 ? -d2 : d2);
             const std::uint32_t w = static_cast<std::uint32_t>(r + 1 - dist) * w0;
-            const std::uint32_t t = grid_index(static_cast<std::uint32_t>(i0),
-                                               static_cast<std::uint32_t>(i1),
-                                               static_cast<std::uint32_t>(i2));
+            const std::uint32_t t =
+                grid_index(static_cast<std::uint32_t>(i0), static_cast<std::uint32_t>(i1),
+                           static_cast<std::uint32_t>(i2));
             ws.vote[t] = sat_add(ws.vote[t], w);
           }
         }

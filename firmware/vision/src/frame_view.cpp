@@ -4,12 +4,18 @@ namespace aibo::vision {
 
 const char* frame_status_name(FrameStatus s) {
   switch (s) {
-    case FrameStatus::kOk: return "ok";
-    case FrameStatus::kNullFrame: return "null frame";
-    case FrameStatus::kWrongType: return "wrong data type (not YCrCb_HPF)";
-    case FrameStatus::kWrongSize: return "byte count does not match the dimensions";
-    case FrameStatus::kWrongDimensions: return "dimensions zero or above 208x160";
-    case FrameStatus::kBadParams: return "pipeline parameters out of range";
+    case FrameStatus::kOk:
+      return "ok";
+    case FrameStatus::kNullFrame:
+      return "null frame";
+    case FrameStatus::kWrongType:
+      return "wrong data type (not YCrCb_HPF)";
+    case FrameStatus::kWrongSize:
+      return "byte count does not match the dimensions";
+    case FrameStatus::kWrongDimensions:
+      return "dimensions zero or above 208x160";
+    case FrameStatus::kBadParams:
+      return "pipeline parameters out of range";
   }
   return "unknown status";
 }
@@ -20,8 +26,8 @@ FrameStatus openr_frame_view(const std::uint8_t* data, std::size_t bytes, std::u
   if (data_type != hal::openr::kDataTypeYCrCbHpf) return FrameStatus::kWrongType;
   if (width <= 0 || height <= 0 || width > kMaxWidth || height > kMaxHeight)
     return FrameStatus::kWrongDimensions;
-  const std::size_t stride = static_cast<std::size_t>(hal::openr::kBandsPerRow) *
-                             static_cast<std::size_t>(width);
+  const std::size_t stride =
+      static_cast<std::size_t>(hal::openr::kBandsPerRow) * static_cast<std::size_t>(width);
   if (bytes != stride * static_cast<std::size_t>(height)) return FrameStatus::kWrongSize;
   out->y = data + static_cast<std::size_t>(static_cast<int>(hal::openr::Band::kY)) * width;
   out->cr = data + static_cast<std::size_t>(static_cast<int>(hal::openr::Band::kCr)) * width;

@@ -35,7 +35,8 @@ constexpr ChromaTables make_chroma_tables() {
 constexpr ChromaTables kChroma = make_chroma_tables();
 
 // sRGB (linear) -> XYZ / white(D65), Q14; each row sums to 16384.
-constexpr std::int32_t kXyzQ14[3][3] = {{7110, 6164, 3110}, {3484, 11717, 1183}, {291, 1794, 14299}};
+constexpr std::int32_t kXyzQ14[3][3] = {
+    {7110, 6164, 3110}, {3484, 11717, 1183}, {291, 1794, 14299}};
 
 constexpr std::uint8_t clamp_u8(std::int32_t v) {
   return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v);
@@ -64,8 +65,8 @@ LabQ4 rgb_to_lab(Rgb8 rgb) {
   std::int32_t f[3];
   for (int k = 0; k < 3; ++k) {
     // <= 65536 * 16384 = 2^30: fits.
-    const std::int32_t t = (kXyzQ14[k][0] * lin[0] + kXyzQ14[k][1] * lin[1] +
-                            kXyzQ14[k][2] * lin[2] + 8192) >> 14;
+    const std::int32_t t =
+        (kXyzQ14[k][0] * lin[0] + kXyzQ14[k][1] * lin[1] + kXyzQ14[k][2] * lin[2] + 8192) >> 14;
     f[k] = lab_f(t);
   }
   // Q16 -> Q4: divide by 2^12 with rounding.

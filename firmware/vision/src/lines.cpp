@@ -58,9 +58,9 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
     ++shift;
   const std::int64_t ds = d / (static_cast<std::int64_t>(1) << shift);
   const std::int64_t ss = sxy / (static_cast<std::int64_t>(1) << shift);
-  const std::int64_t root = static_cast<std::int64_t>(
-                                isqrt64(static_cast<std::uint64_t>(ds * ds + 4 * ss * ss)))
-                            << shift;
+  const std::int64_t root =
+      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(ds * ds + 4 * ss * ss)))
+      << shift;
   std::int64_t lmin = (sxx + syy - root) / 2;
   if (lmin < 0) lmin = 0;
   out->residual_q4 = static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(lmin / n)));
@@ -96,8 +96,8 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
   const std::int32_t ux = hz.up_x_q14, uy = hz.up_y_q14;
   const std::int32_t hx = -uy, hy = ux;  // along the horizon
   // Half the diagonal, rounded up, bounds both the offsets and the steps along a scan line.
-  const std::int32_t half = static_cast<std::int32_t>(
-                                isqrt64(static_cast<std::uint64_t>(w * w + h * h))) / 2 + 2;
+  const std::int32_t half =
+      static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(w * w + h * h))) / 2 + 2;
   const std::int64_t cx = static_cast<std::int64_t>(w) * kOneQ14 / 2;
   const std::int64_t cy = static_cast<std::int64_t>(h) * kOneQ14 / 2;
   std::int32_t scan = 0;
@@ -107,10 +107,13 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
     // Walk from the bottom (t = -half, up vector points up) to the top, one pixel per step.
     std::int32_t prev_x = -1, prev_y = -1;
     for (std::int32_t t = -half; t <= half && !done; ++t) {
-      const std::int64_t fx = cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t) * ux;
-      const std::int64_t fy = cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t) * uy;
+      const std::int64_t fx =
+          cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t) * ux;
+      const std::int64_t fy =
+          cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t) * uy;
       if (fx < 0 || fy < 0) continue;
-      const std::int32_t x = static_cast<std::int32_t>(fx >> 14), y = static_cast<std::int32_t>(fy >> 14);
+      const std::int32_t x = static_cast<std::int32_t>(fx >> 14),
+                         y = static_cast<std::int32_t>(fy >> 14);
       if (x >= w || y >= h || (x == prev_x && y == prev_y)) continue;
       prev_x = x;
       prev_y = y;
@@ -128,10 +131,13 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
       std::uint8_t beyond = 0xff;  // 0xff: the image ends
       std::int32_t lx = x, ly = y;
       for (std::int32_t t2 = t; t2 <= half; ++t2) {
-        const std::int64_t gx = cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t2) * ux;
-        const std::int64_t gy = cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t2) * uy;
+        const std::int64_t gx =
+            cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t2) * ux;
+        const std::int64_t gy =
+            cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t2) * uy;
         if (gx < 0 || gy < 0) break;
-        const std::int32_t qx = static_cast<std::int32_t>(gx >> 14), qy = static_cast<std::int32_t>(gy >> 14);
+        const std::int32_t qx = static_cast<std::int32_t>(gx >> 14),
+                           qy = static_cast<std::int32_t>(gy >> 14);
         if (qx >= w || qy >= h) break;
         if (qx == lx && qy == ly && t2 != t) continue;
         lx = qx;
@@ -252,7 +258,8 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
       const FieldLine& lb = out.lines[b];
       // cross = sin of the angle between them (Q14).
       const std::int64_t cross = (static_cast<std::int64_t>(la.dir_x_q14) * lb.dir_y_q14 -
-                                  static_cast<std::int64_t>(la.dir_y_q14) * lb.dir_x_q14) / kOneQ14;
+                                  static_cast<std::int64_t>(la.dir_y_q14) * lb.dir_x_q14) /
+                                 kOneQ14;
       if ((cross < 0 ? -cross : cross) < min_sin) continue;
       // Solve ma + s da = mb + t db for s: s = ((mb - ma) x db) / (da x db).
       const std::int64_t rx = lb.mean_x_q4 - la.mean_x_q4, ry = lb.mean_y_q4 - la.mean_y_q4;
@@ -268,7 +275,8 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
       li.line_b = static_cast<std::uint8_t>(b);
       li.reserved = 0;
       const std::int64_t dot = (static_cast<std::int64_t>(la.dir_x_q14) * lb.dir_x_q14 +
-                                static_cast<std::int64_t>(la.dir_y_q14) * lb.dir_y_q14) / kOneQ14;
+                                static_cast<std::int64_t>(la.dir_y_q14) * lb.dir_y_q14) /
+                               kOneQ14;
       li.angle_urad = atan2_urad(cross < 0 ? -cross : cross, dot < 0 ? -dot : dot);
       li.x_q4 = static_cast<std::int32_t>(ix);
       li.y_q4 = static_cast<std::int32_t>(iy);

@@ -27,8 +27,12 @@ void collect(const RegionList& rl, Label label, std::uint16_t min_pixels, Candid
   }
 }
 
-std::uint32_t width_of(const Region& r) { return static_cast<std::uint32_t>(r.x_max - r.x_min) + 1u; }
-std::uint32_t height_of(const Region& r) { return static_cast<std::uint32_t>(r.y_max - r.y_min) + 1u; }
+std::uint32_t width_of(const Region& r) {
+  return static_cast<std::uint32_t>(r.x_max - r.x_min) + 1u;
+}
+std::uint32_t height_of(const Region& r) {
+  return static_cast<std::uint32_t>(r.y_max - r.y_min) + 1u;
+}
 
 bool touches_border(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1,
                     std::int32_t w, std::int32_t h) {
@@ -84,10 +88,9 @@ std::uint16_t conformity_q15(std::uint32_t observed, std::uint32_t expected) {
 std::int32_t height_above_horizon_q4(const Horizon& h, std::int32_t width, std::int32_t u_q4,
                                      std::int32_t v_q4) {
   if (!h.valid || width <= 0) return 0;
-  const std::int64_t vh = h.v_at_left_q4 + div_round(static_cast<std::int64_t>(h.v_at_right_q4 -
-                                                                                h.v_at_left_q4) *
-                                                         u_q4,
-                                                     static_cast<std::int64_t>(width) * 16);
+  const std::int64_t vh =
+      h.v_at_left_q4 + div_round(static_cast<std::int64_t>(h.v_at_right_q4 - h.v_at_left_q4) * u_q4,
+                                 static_cast<std::int64_t>(width) * 16);
   const std::int64_t d = vh - v_q4;
   return static_cast<std::int32_t>(d > 1000000 ? 1000000 : d < -1000000 ? -1000000 : d);
 }
@@ -126,8 +129,8 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       have = true;
     }
     if (have) {
-      const std::uint32_t size_px = std::max(width_of(rl.regions[best.region[0]]),
-                                             height_of(rl.regions[best.region[0]]));
+      const std::uint32_t size_px =
+          std::max(width_of(rl.regions[best.region[0]]), height_of(rl.regions[best.region[0]]));
       std::int32_t x = 0, y = 0;
       position_from_size(cam, best.centroid_x_q4, best.centroid_y_q4, p.ball_diameter_mm,
                          static_cast<std::int32_t>(size_px * 16u), &x, &y);
@@ -157,7 +160,8 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
         const Region& u = rl.regions[kind.bottom->idx[b]];
         // Stacked: the top part ends where the bottom part starts (a small gap or overlap).
         const std::int32_t gap = static_cast<std::int32_t>(u.y_min) - t.y_max - 1;
-        const std::int32_t tol = std::max<std::int32_t>(3, static_cast<std::int32_t>(height_of(t)) / 3);
+        const std::int32_t tol =
+            std::max<std::int32_t>(3, static_cast<std::int32_t>(height_of(t)) / 3);
         if (gap > tol || gap < -tol) continue;
         const std::int32_t ox0 = std::max(t.x_min, u.x_min), ox1 = std::min(t.x_max, u.x_max);
         const std::int32_t overlap = ox1 - ox0 + 1;
@@ -234,9 +238,9 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       if (above(r.centroid_x_q4, r.centroid_y_q4) > p.horizon_margin_q4) continue;
       const std::uint32_t prob = density_conf(r.density_q8, p.robot_density_q8);
       if (prob < p.min_probability_q15) continue;
-      VisionObject o = from_box(rb.type, static_cast<std::uint16_t>(prob), rb.c->idx[k], kNoRegion,
-                                r.x_min, r.y_min, r.x_max, r.y_max, r.centroid_x_q4,
-                                r.centroid_y_q4);
+      VisionObject o =
+          from_box(rb.type, static_cast<std::uint16_t>(prob), rb.c->idx[k], kNoRegion, r.x_min,
+                   r.y_min, r.x_max, r.y_max, r.centroid_x_q4, r.centroid_y_q4);
       std::int32_t x = 0, y = 0;
       if (!pixel_to_ground(cam, r.centroid_x_q4, r.y_max * 16 + 8, 20000, &x, &y)) continue;
       place(cam, o, x, y);

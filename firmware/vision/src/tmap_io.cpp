@@ -4,17 +4,28 @@ namespace aibo::vision {
 
 const char* tmap_status_name(TmapStatus s) {
   switch (s) {
-    case TmapStatus::kOk: return "ok";
-    case TmapStatus::kBadMagic: return "not a TMAP file";
-    case TmapStatus::kUnsupportedColourSpace: return "colour space line is not YUV'8";
-    case TmapStatus::kBadDimensions: return "bad table dimensions";
-    case TmapStatus::kTruncated: return "table truncated";
-    case TmapStatus::kTrailingBytes: return "bytes after the table";
-    case TmapStatus::kBadColFile: return "malformed .col file";
-    case TmapStatus::kUndeclaredClass: return "table uses a class the .col file does not declare";
-    case TmapStatus::kBadMapping: return "mapping names an unknown class";
-    case TmapStatus::kBufferTooSmall: return "output buffer too small";
-    case TmapStatus::kCubeTooSmall: return "cube capacity too small for the map";
+    case TmapStatus::kOk:
+      return "ok";
+    case TmapStatus::kBadMagic:
+      return "not a TMAP file";
+    case TmapStatus::kUnsupportedColourSpace:
+      return "colour space line is not YUV'8";
+    case TmapStatus::kBadDimensions:
+      return "bad table dimensions";
+    case TmapStatus::kTruncated:
+      return "table truncated";
+    case TmapStatus::kTrailingBytes:
+      return "bytes after the table";
+    case TmapStatus::kBadColFile:
+      return "malformed .col file";
+    case TmapStatus::kUndeclaredClass:
+      return "table uses a class the .col file does not declare";
+    case TmapStatus::kBadMapping:
+      return "mapping names an unknown class";
+    case TmapStatus::kBufferTooSmall:
+      return "output buffer too small";
+    case TmapStatus::kCubeTooSmall:
+      return "cube capacity too small for the map";
   }
   return "unknown status";
 }

@@ -4,8 +4,8 @@ namespace aibo::vision {
 
 FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
                           std::int32_t width, std::int32_t height, const CameraPose& pose,
-                          const DefaultCube& cube, const VisionParams& params,
-                          VisionWorkspace& ws, FrameResult& out) {
+                          const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
+                          FrameResult& out) {
   out.status = FrameStatus::kOk;
   out.reserved = 0;
   out.flags = 0;
@@ -28,8 +28,8 @@ FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint
     out.status = fs;
     return fs;
   }
-  if (params.merge_gap_px < 0 || params.merge_gap_px > kMaxMergeGapPx ||
-      params.camera.fx_q4 <= 0 || params.camera.fy_q4 <= 0) {
+  if (params.merge_gap_px < 0 || params.merge_gap_px > kMaxMergeGapPx || params.camera.fx_q4 <= 0 ||
+      params.camera.fy_q4 <= 0) {
     out.status = FrameStatus::kBadParams;
     return out.status;
   }

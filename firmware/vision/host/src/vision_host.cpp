@@ -11,7 +11,7 @@ int Rng::normal(int std_q6) {
   // Sum of 12 uniforms in [0, 4096): mean 24576, std 4096 * 1 (Irwin-Hall: sqrt(12/12)).
   std::int64_t sum = 0;
   for (int i = 0; i < 12; ++i) sum += next() & 4095u;
-  const std::int64_t dev = sum - 24576;  // std 4096*sqrt(1)... = 4096
+  const std::int64_t dev = sum - 24576;      // std 4096*sqrt(1)... = 4096
   const std::int64_t scaled = dev * std_q6;  // std = 4096 * std_q6
   // divide by 4096*64 with rounding to nearest (symmetric)
   const std::int64_t d = 4096 * 64;
@@ -119,8 +119,8 @@ namespace {
 struct StatRow {
   Label label;
   int mean[3];
-  int within[3];   // std x10
-  int spread[3];   // std x10
+  int within[3];  // std x10
+  int spread[3];  // std x10
 };
 constexpr StatRow kStats[] = {
     {Label::kGreen, {53, 123, 100}, {20, 43, 19}, {33, 33, 19}},
@@ -179,13 +179,16 @@ HostImage synthetic_scene(const SceneSpec& spec, std::vector<std::uint8_t>* trut
   img.height = h;
   std::vector<std::uint8_t> lab(static_cast<std::size_t>(w * h), 0);
   auto set = [&](int x, int y, Label l) {
-    if (x >= 0 && x < w && y >= 0 && y < h) lab[static_cast<std::size_t>(y * w + x)] = label_index(l);
+    if (x >= 0 && x < w && y >= 0 && y < h)
+      lab[static_cast<std::size_t>(y * w + x)] = label_index(l);
   };
   // Background above the wall stays unknown; the wall is white, 12 rows above the horizon.
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      if (y >= spec.horizon_row) set(x, y, Label::kGreen);
-      else if (y >= spec.horizon_row - 12) set(x, y, Label::kWhite);
+      if (y >= spec.horizon_row)
+        set(x, y, Label::kGreen);
+      else if (y >= spec.horizon_row - 12)
+        set(x, y, Label::kWhite);
     }
   if (spec.draw_lines) {
     // Two field lines on the carpet: a near one crossing the image, and a slanted one.

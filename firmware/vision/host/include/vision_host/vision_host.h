@@ -28,8 +28,7 @@ bool label_from_name(const std::string& name, Label* out);
 
 // Every pixel whose mask value is a valid label (mask values >= kLabelCount are skipped).
 std::vector<LabelledSample> samples_from_image(const HostImage& img,
-                                               const std::vector<std::uint8_t>& mask,
-                                               int step = 1);
+                                               const std::vector<std::uint8_t>& mask, int step = 1);
 
 // OPEN-R H-layer bytes (Y, Cr, Cb, then three high-frequency bands of 128 per row).
 std::vector<std::uint8_t> to_openr_frame(const HostImage& img);

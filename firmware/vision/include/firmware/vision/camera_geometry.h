@@ -43,8 +43,8 @@ struct CameraModel {
 };
 
 struct CameraFrame {
-  std::int32_t rot_q14[3][3];   // columns: the head's forward, left, up axes in the ground frame
-  std::int32_t pos_dmm[3];      // camera centre in the ground frame, 1/10 mm
+  std::int32_t rot_q14[3][3];  // columns: the head's forward, left, up axes in the ground frame
+  std::int32_t pos_dmm[3];     // camera centre in the ground frame, 1/10 mm
   CameraModel model;
 };
 

@@ -4,9 +4,10 @@
 //  - kByte:     one byte per cell (the paper's 128^3 layout is 2 MB);
 //  - kNibble:   4 bits per cell, two cells per byte (labels are 0..8);
 //  - kTwoLevel: the cells are grouped in blocks of 4x4x4; a 16-bit top entry per block holds either
-//               the label of a block that is all one colour, or the index of a 32-byte nibble-packed
-//               detail block. Colour maps are mostly large uniform volumes, so this keeps full
-//               resolution in a fraction of the memory, at the cost of a second dependent load.
+//               the label of a block that is all one colour, or the index of a 32-byte
+//               nibble-packed detail block. Colour maps are mostly large uniform volumes, so this
+//               keeps full resolution in a fraction of the memory, at the cost of a second
+//               dependent load.
 // A channel with B bits is indexed by value >> (8 - B): a cell covers 2^(8-B) code values.
 // Memory: kBytes of static storage inside the object (no heap); the chosen default fits the
 // RM7000's 256 KB L2 next to a frame (see docs/vision.md for the measured options).
@@ -58,11 +59,10 @@ struct CubeFormat {
   static constexpr std::uint32_t kTopEntries =
       Packing == CubePacking::kTwoLevel ? kCells / kTwoLevelBlockCells : 0u;
   static constexpr std::size_t kBytes =
-      Packing == CubePacking::kByte     ? kCells
-      : Packing == CubePacking::kNibble ? (kCells + 1u) / 2u
-                                        : kTopEntries * 2u +
-                                              static_cast<std::size_t>(DetailBlocks) *
-                                                  kTwoLevelBlockBytes;
+      Packing == CubePacking::kByte ? kCells
+      : Packing == CubePacking::kNibble
+          ? (kCells + 1u) / 2u
+          : kTopEntries * 2u + static_cast<std::size_t>(DetailBlocks) * kTwoLevelBlockBytes;
 };
 
 // The cell of channel value v (0..255) at `bits` bits, and the first code value of a cell.
@@ -116,14 +116,14 @@ class ColourCube {
     } else {
       constexpr int b = kTwoLevelBlockBits;
       constexpr std::uint32_t m = (1u << b) - 1u;
-      const std::uint32_t top = ((iy >> b) << (kCbBits - b + kCrBits - b)) |
-                                ((icb >> b) << (kCrBits - b)) | (icr >> b);
+      const std::uint32_t top =
+          ((iy >> b) << (kCbBits - b + kCrBits - b)) | ((icb >> b) << (kCrBits - b)) | (icr >> b);
       const std::uint16_t e = top_[top];
       if (e < kTwoLevelDetailBase) return static_cast<Label>(e);
       const std::uint32_t within = ((iy & m) << (2 * b)) | ((icb & m) << b) | (icr & m);
-      const std::uint8_t byte = detail_[static_cast<std::uint32_t>(e - kTwoLevelDetailBase) *
-                                            kTwoLevelBlockBytes +
-                                        (within >> 1)];
+      const std::uint8_t byte =
+          detail_[static_cast<std::uint32_t>(e - kTwoLevelDetailBase) * kTwoLevelBlockBytes +
+                  (within >> 1)];
       return static_cast<Label>((byte >> ((within & 1u) * 4u)) & 0xfu);
     }
   }
@@ -225,8 +225,9 @@ class ColourCube {
       cells_[i] = label_index(l);
     } else {
       const std::uint32_t shift = (i & 1u) * 4u;
-      cells_[i >> 1] = static_cast<std::uint8_t>((cells_[i >> 1] & ~(0xfu << shift)) |
-                                                 (static_cast<std::uint32_t>(label_index(l)) << shift));
+      cells_[i >> 1] =
+          static_cast<std::uint8_t>((cells_[i >> 1] & ~(0xfu << shift)) |
+                                    (static_cast<std::uint32_t>(label_index(l)) << shift));
     }
   }
 
@@ -244,13 +245,13 @@ class ColourCube {
 };
 
 // The formats measured in docs/vision.md.
-using Cube128Byte = ColourCube<CubeFormat<7, 7, 7, CubePacking::kByte>>;       // 2 MB (paper)
-using Cube64Byte = ColourCube<CubeFormat<6, 6, 6, CubePacking::kByte>>;        // 256 KB
-using Cube64Nibble = ColourCube<CubeFormat<6, 6, 6, CubePacking::kNibble>>;    // 128 KB
-using Cube32Y64Byte = ColourCube<CubeFormat<5, 6, 6, CubePacking::kByte>>;     // 128 KB
-using Cube32Y64Nibble = ColourCube<CubeFormat<5, 6, 6, CubePacking::kNibble>>; // 64 KB
-using Cube16Y64Byte = ColourCube<CubeFormat<4, 6, 6, CubePacking::kByte>>;     // 64 KB (CMVision)
-using Cube16Y64Nibble = ColourCube<CubeFormat<4, 6, 6, CubePacking::kNibble>>; // 32 KB
+using Cube128Byte = ColourCube<CubeFormat<7, 7, 7, CubePacking::kByte>>;        // 2 MB (paper)
+using Cube64Byte = ColourCube<CubeFormat<6, 6, 6, CubePacking::kByte>>;         // 256 KB
+using Cube64Nibble = ColourCube<CubeFormat<6, 6, 6, CubePacking::kNibble>>;     // 128 KB
+using Cube32Y64Byte = ColourCube<CubeFormat<5, 6, 6, CubePacking::kByte>>;      // 128 KB
+using Cube32Y64Nibble = ColourCube<CubeFormat<5, 6, 6, CubePacking::kNibble>>;  // 64 KB
+using Cube16Y64Byte = ColourCube<CubeFormat<4, 6, 6, CubePacking::kByte>>;      // 64 KB (CMVision)
+using Cube16Y64Nibble = ColourCube<CubeFormat<4, 6, 6, CubePacking::kNibble>>;  // 32 KB
 // 128^3 in two levels: 64 KB of top entries + detail blocks. 3072 blocks (96 KB) keep the cube at
 // 160 KB; that holds a smooth map (2,504 blocks for the synthetic-patch map) but not the LAB map
 // trained on real frames (5,780 blocks), which is why it is not the default (docs/vision.md).

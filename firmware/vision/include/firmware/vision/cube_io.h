@@ -16,9 +16,9 @@
 #ifndef AIBO_FIRMWARE_VISION_CUBE_IO_H
 #define AIBO_FIRMWARE_VISION_CUBE_IO_H
 
-#include <cstring>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "firmware/vision/colour_cube.h"
 
@@ -190,9 +190,9 @@ CubeIoStatus load_cube(const std::uint8_t* buf, std::size_t len, Cube& cube) {
     for (std::uint32_t i = 0; i < top_n; ++i) cube.top_entries_mut()[i] = get_u16(p + 2 + 2 * i);
     std::uint8_t* dst = cube.detail_bytes_mut();
     std::memcpy(dst, p + 2 + 2 * top_n, used * kTwoLevelBlockBytes);
-    std::memset(dst + used * kTwoLevelBlockBytes, 0,
-                static_cast<std::size_t>(Cube::FormatType::kDetailBlocks - used) *
-                    kTwoLevelBlockBytes);
+    std::memset(
+        dst + used * kTwoLevelBlockBytes, 0,
+        static_cast<std::size_t>(Cube::FormatType::kDetailBlocks - used) * kTwoLevelBlockBytes);
     cube.set_detail_blocks_used(used);
   } else {
     std::memcpy(cube.dense_bytes_mut(), p, Cube::kBytes);

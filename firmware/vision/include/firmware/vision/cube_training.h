@@ -49,9 +49,9 @@ struct TrainingParams {
 enum class TrainStatus : std::uint8_t {
   kOk = 0,
   kNoSamples = 1,
-  kBadLabel = 2,       // a sample's label is outside 0..8
-  kBadRadius = 3,      // a radius above kMaxTrainRadius
-  kCubeTooSmall = 4,   // the cube could not hold the derived map (two-level capacity)
+  kBadLabel = 2,      // a sample's label is outside 0..8
+  kBadRadius = 3,     // a radius above kMaxTrainRadius
+  kCubeTooSmall = 4,  // the cube could not hold the derived map (two-level capacity)
 };
 
 struct TrainingWorkspace {

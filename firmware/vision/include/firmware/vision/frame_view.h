@@ -8,9 +8,9 @@
 #ifndef AIBO_FIRMWARE_VISION_FRAME_VIEW_H
 #define AIBO_FIRMWARE_VISION_FRAME_VIEW_H
 
-#include <cstring>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "firmware/vision/colour_label.h"
 #include "hal/openr_image_layout.h"
@@ -49,9 +49,7 @@ struct LabelImage {
   std::uint8_t px[kMaxHeight][kMaxWidth];  // Label values
   std::int16_t width;
   std::int16_t height;
-  Label at(std::int32_t x, std::int32_t y) const {
-    return static_cast<Label>(px[y][x]);
-  }
+  Label at(std::int32_t x, std::int32_t y) const { return static_cast<Label>(px[y][x]); }
 };
 
 }  // namespace aibo::vision

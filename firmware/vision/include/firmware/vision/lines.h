@@ -46,7 +46,7 @@ struct LineParams {
   std::int32_t join_tolerance_q4 = 3 * 16;
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
   std::int32_t min_line_points = 4;
-  std::int32_t max_residual_q4 = 24;  // 1.5 px RMS
+  std::int32_t max_residual_q4 = 24;                  // 1.5 px RMS
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   std::int32_t intersection_margin_px = 16;
   std::int32_t max_ground_range_mm = 6000;
@@ -62,12 +62,12 @@ struct EdgePoint {
 struct FieldLine {
   LineType type;
   std::uint8_t points;
-  bool on_ground;             // both floor end points exist
+  bool on_ground;  // both floor end points exist
   std::uint8_t reserved;
-  std::int32_t dir_x_q14, dir_y_q14;  // unit direction
-  std::int32_t mean_x_q4, mean_y_q4;  // a point on the line (the points' centroid)
+  std::int32_t dir_x_q14, dir_y_q14;        // unit direction
+  std::int32_t mean_x_q4, mean_y_q4;        // a point on the line (the points' centroid)
   std::int32_t x0_q4, y0_q4, x1_q4, y1_q4;  // end points (extreme projected points)
-  std::int32_t residual_q4;           // RMS distance of the points from the line
+  std::int32_t residual_q4;                 // RMS distance of the points from the line
   std::int32_t ground_x0_mm, ground_y0_mm, ground_x1_mm, ground_y1_mm;
 };
 

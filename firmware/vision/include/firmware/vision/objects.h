@@ -51,12 +51,12 @@ struct ObjectParams {
   std::uint16_t min_robot_pixels = 30;
   // Expected properties: aspect ratios Q8 (256 = 1.0), densities Q8.
   std::uint16_t ball_aspect_q8 = 256;
-  std::uint16_t ball_density_q8 = 201;    // pi / 4 of the bounding box
-  std::uint16_t beacon_aspect_q8 = 512;   // 2.0 (the paper's example)
-  std::uint16_t beacon_density_q8 = 217;  // 0.85
-  std::uint16_t goal_aspect_q8 = 96;      // 300 / 800 mm
-  std::uint16_t goal_density_q8 = 154;    // 0.6
-  std::uint16_t robot_density_q8 = 102;   // 0.4
+  std::uint16_t ball_density_q8 = 201;        // pi / 4 of the bounding box
+  std::uint16_t beacon_aspect_q8 = 512;       // 2.0 (the paper's example)
+  std::uint16_t beacon_density_q8 = 217;      // 0.85
+  std::uint16_t goal_aspect_q8 = 96;          // 300 / 800 mm
+  std::uint16_t goal_density_q8 = 154;        // 0.6
+  std::uint16_t robot_density_q8 = 102;       // 0.4
   std::uint16_t min_probability_q15 = 16384;  // 0.5
   // Objects on the floor must not lie more than this above the horizon (Q4 pixels), and beacons
   // must reach above the horizon by at least minus this.
@@ -70,9 +70,9 @@ struct VisionObject {
   std::uint16_t region[2];  // regions used (the second only for beacons, else kNoRegion)
   std::uint8_t x_min, y_min, x_max, y_max;
   std::uint16_t centroid_x_q4, centroid_y_q4;
-  std::int32_t x_mm, y_mm;     // floor position in the ground frame
-  std::int32_t distance_mm;    // from the ground frame origin
-  std::int32_t bearing_urad;   // positive = left
+  std::int32_t x_mm, y_mm;    // floor position in the ground frame
+  std::int32_t distance_mm;   // from the ground frame origin
+  std::int32_t bearing_urad;  // positive = left
 };
 
 struct ObjectList {

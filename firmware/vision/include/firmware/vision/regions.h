@@ -6,9 +6,9 @@
 // Determinism: a set's root is always its lowest run index, and regions are numbered in the order
 // of their first run (top-to-bottom, left-to-right), so results do not depend on merge order.
 // Capacity: kMaxRegions. The noisiest real ERS-7 frame (easytrain_test2 through 7general.tm) has
-// 1,767 object-colour regions, nearly all 1-3 pixel speckle, the others 439..1,080; 2,048 regions
-// (64 KB) hold them all. When the pool fills, runs of further regions keep region = kNoRegion,
-// `truncated` is set, and every region present is complete and correct.
+// 1,767 object-colour regions, only 75 of them of 10 pixels or more; the other frames 439..1,080.
+// 2,048 regions (64 KB) hold them all. When the pool fills, runs of further regions keep
+// region = kNoRegion, `truncated` is set, and every region present is complete and correct.
 // Scaling: centroids in Q4 pixels (1/16 px), density in Q8 (256 = the bounding box is full).
 #ifndef AIBO_FIRMWARE_VISION_REGIONS_H
 #define AIBO_FIRMWARE_VISION_REGIONS_H
@@ -24,14 +24,14 @@ inline constexpr int kMaxRegions = 2048;
 inline constexpr int kMaxMergeGapPx = 8;
 
 struct Region {
-  std::uint32_t sum_x;        // sum of pixel x over the region
-  std::uint32_t sum_y;        // sum of pixel y
-  std::uint16_t pixels;       // pixel count (at most 208*160 = 33,280)
+  std::uint32_t sum_x;   // sum of pixel x over the region
+  std::uint32_t sum_y;   // sum of pixel y
+  std::uint16_t pixels;  // pixel count (at most 208*160 = 33,280)
   std::uint16_t run_count;
-  std::uint16_t first_run;    // index of the region's first run
+  std::uint16_t first_run;  // index of the region's first run
   std::uint16_t centroid_x_q4;
   std::uint16_t centroid_y_q4;
-  std::uint16_t density_q8;   // pixels * 256 / bounding-box area
+  std::uint16_t density_q8;                 // pixels * 256 / bounding-box area
   std::uint8_t x_min, y_min, x_max, y_max;  // inclusive bounding box
   std::uint8_t label;
   std::uint8_t reserved;

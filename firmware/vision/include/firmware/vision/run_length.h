@@ -1,6 +1,8 @@
 // Run-length encoding of the label image, row by row (paper III-A): (x, y, length, label) for every
 // maximal strip of one label, for the labels in a mask (by default the object colours; the paper
-// leaves green and white to the line detector).
+// leaves green and white to the line detector). Measured on the real frames (docs/vision.md):
+// encoding every label costs about the same here but doubles the region pass, and region results
+// for the object colours are identical either way, so the object colours are the default.
 //
 // Capacity: kMaxRuns. The five real ERS-7 frames of ../shared (Tekkotsu, segmented through the
 // imported 7general.tm) give 946..5,354 object-colour runs and at most 6,983 runs over all labels

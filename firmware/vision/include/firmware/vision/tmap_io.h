@@ -12,9 +12,9 @@
 #ifndef AIBO_FIRMWARE_VISION_TMAP_IO_H
 #define AIBO_FIRMWARE_VISION_TMAP_IO_H
 
-#include <cstring>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "firmware/vision/colour_cube.h"
 
@@ -28,16 +28,16 @@ inline constexpr int kMaxTmapNameChars = 31;
 
 enum class TmapStatus : std::uint8_t {
   kOk = 0,
-  kBadMagic = 1,               // does not start with "TMAP\n"
-  kUnsupportedColourSpace = 2, // the second line is not "YUV'8"
-  kBadDimensions = 3,          // third line missing, or a size not a power of two in 1..256
-  kTruncated = 4,              // fewer table bytes than the dimensions need
-  kTrailingBytes = 5,          // more bytes than the dimensions need
-  kBadColFile = 6,             // a .col line that does not parse, a duplicate or too large index
-  kUndeclaredClass = 7,        // a table byte names a class the .col file does not declare
-  kBadMapping = 8,             // a mapping names a class the .col file does not have
-  kBufferTooSmall = 9,         // export: output buffer too small
-  kCubeTooSmall = 10,          // a two-level cube could not hold the imported map
+  kBadMagic = 1,                // does not start with "TMAP\n"
+  kUnsupportedColourSpace = 2,  // the second line is not "YUV'8"
+  kBadDimensions = 3,           // third line missing, or a size not a power of two in 1..256
+  kTruncated = 4,               // fewer table bytes than the dimensions need
+  kTrailingBytes = 5,           // more bytes than the dimensions need
+  kBadColFile = 6,              // a .col line that does not parse, a duplicate or too large index
+  kUndeclaredClass = 7,         // a table byte names a class the .col file does not declare
+  kBadMapping = 8,              // a mapping names a class the .col file does not have
+  kBufferTooSmall = 9,          // export: output buffer too small
+  kCubeTooSmall = 10,           // a two-level cube could not hold the imported map
 };
 
 const char* tmap_status_name(TmapStatus s);
@@ -89,10 +89,10 @@ TmapStatus import_tmap(const TmapView& tm, const TmapClasses& classes,
   const TmapStatus s = resolve_tmap_mapping(tm, classes, mapping, n_mapping, class_to_label);
   if (s != TmapStatus::kOk) return s;
   const CubeStatus cs = cube.fill([&](std::uint32_t iy, std::uint32_t icb, std::uint32_t icr) {
-    const std::uint8_t c = tmap_class_at(
-        tm, static_cast<std::uint8_t>(cell_centre_value(iy, Cube::kYBits)),
-        static_cast<std::uint8_t>(cell_centre_value(icb, Cube::kCbBits)),
-        static_cast<std::uint8_t>(cell_centre_value(icr, Cube::kCrBits)));
+    const std::uint8_t c =
+        tmap_class_at(tm, static_cast<std::uint8_t>(cell_centre_value(iy, Cube::kYBits)),
+                      static_cast<std::uint8_t>(cell_centre_value(icb, Cube::kCbBits)),
+                      static_cast<std::uint8_t>(cell_centre_value(icr, Cube::kCrBits)));
     return class_to_label[c];
   });
   return cs == CubeStatus::kOk ? TmapStatus::kOk : TmapStatus::kCubeTooSmall;

@@ -60,8 +60,8 @@ AIBO_ERS7_SIZE(FrameResult, 3276);
 
 FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
                           std::int32_t width, std::int32_t height, const CameraPose& pose,
-                          const DefaultCube& cube, const VisionParams& params,
-                          VisionWorkspace& ws, FrameResult& out);
+                          const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
+                          FrameResult& out);
 
 }  // namespace aibo::vision
 

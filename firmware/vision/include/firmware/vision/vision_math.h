@@ -4,8 +4,8 @@
 // Angles are micro-radians in int32 (OPEN-R's joint unit). sin/cos return Q14 (16384 = 1.0),
 // from a 257-entry quarter-wave table (Q15) with linear interpolation: error below 2e-5 before the
 // final rounding to Q14. atan2 returns micro-radians in [-pi, pi] from a 257-entry atan table over
-// [0, 1] (Q24 ratio, linear interpolation): error below 3 micro-radians for any int64 inputs. isqrt64 is exact (floor).
-// Memory: 2 KB of constant tables. No overflow for any int32 input.
+// [0, 1] (Q24 ratio, linear interpolation): error below 3 micro-radians for any int64 inputs.
+// isqrt64 is exact (floor). Memory: 2 KB of constant tables. No overflow for any int32 input.
 #ifndef AIBO_FIRMWARE_VISION_VISION_MATH_H
 #define AIBO_FIRMWARE_VISION_VISION_MATH_H
 
