@@ -10,7 +10,11 @@ aibo_firmware_library(aibo_hal HEADER_ONLY DEPENDS aibo_fixed_point aibo_fw_runt
 aibo_firmware_library(aibo_hal_demo SOURCES demo/brightness_seeker.cpp DEPENDS aibo_hal)
 target_include_directories(aibo_hal_demo PUBLIC demo/include)
 
-set(ers7_sources ers7/platform_fatal.cpp ers7/ms_storage.cpp ers7/openr_decode.cpp
+# The robot's end of the fatal-error seam is a library of its own: the robot image links it,
+# test binaries link the simulator's (aibo_hal_sim), so no binary ever has two definitions.
+aibo_firmware_library(aibo_hal_ers7_fatal SOURCES ers7/platform_fatal.cpp DEPENDS aibo_fw_runtime)
+
+set(ers7_sources ers7/ms_storage.cpp ers7/openr_decode.cpp
     ers7/openr_backend.cpp ers7/aibo_vision.cpp ers7/default_frame_consumer.cpp)
 
 if(OPENR_SDK_DIR)
@@ -30,7 +34,7 @@ if(OPENR_SDK_DIR)
   target_include_directories(aibo_hal_ers7 PUBLIC ers7/include include ${openr_gen}
                              ${OPENR_SDK_DIR}/OPEN_R/include)
   target_link_libraries(aibo_hal_ers7 PRIVATE aibo_firmware_flags
-                        PUBLIC aibo_hal aibo_hal_demo aibo_fw_runtime)
+                        PUBLIC aibo_hal aibo_hal_demo aibo_fw_runtime aibo_hal_ers7_fatal)
 else()
   # The shim of the OPEN-R types and message flow the binding uses (ers7/openr/shim), itself
   # built under the firmware rules so the binding's archive passes the firmware gate.
