@@ -2,7 +2,7 @@
 // kernels on the five real ERS-7 frames (synthetic frames without ../shared). Host times say
 // little about the robot; the counts under qemu (tests/budget) are the budget. JSON output:
 //   bench_budget --benchmark_format=json
-// The firmware pipeline's stages get one benchmark each here when firmware/vision lands.
+// The firmware pipeline's stages: bench_vision_stages.cpp, in the same binary.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

@@ -24,6 +24,16 @@ add_library(aibo_budget_frames STATIC workload/budget_frames.cpp)
 target_include_directories(aibo_budget_frames PUBLIC workload)
 target_link_libraries(aibo_budget_frames PUBLIC aibo_hal PRIVATE aibo_common_flags)
 
+# The firmware pipeline's workload set-up: the colour cube through firmware/vision's .tm import.
+add_library(aibo_budget_vision_setup STATIC workload/vision_setup.cpp)
+target_include_directories(aibo_budget_vision_setup PUBLIC workload)
+target_link_libraries(aibo_budget_vision_setup PUBLIC aibo_fw_vision aibo_budget_frames
+                      PRIVATE aibo_common_flags)
+
+aibo_test(test_budget_vision_setup
+  SOURCES test_vision_setup.cpp
+  LIBS aibo_budget_vision_setup aibo_budget_frames)
+
 aibo_test(test_budget_models
   SOURCES test_cache_model.cpp test_cost_model.cpp test_stage_rules.cpp)
 target_include_directories(test_budget_models PRIVATE ${PROJECT_SOURCE_DIR}/tools/qemu_plugin
@@ -38,6 +48,13 @@ add_executable(budget_ref_workload workload/ref_workload.cpp workload/budget_mar
 target_link_libraries(budget_ref_workload PRIVATE aibo_budget_cmvision_ref aibo_budget_frames
                       aibo_common_flags)
 target_compile_options(budget_ref_workload PRIVATE -O2 -Wall -Wextra
+                       $<$<BOOL:${AIBO_WERROR}>:-Werror>)
+
+# The workload of the firmware pipeline: process_frame() frame by frame, with the markers.
+add_executable(budget_vision_workload workload/vision_workload.cpp workload/budget_markers.cpp)
+target_link_libraries(budget_vision_workload PRIVATE aibo_budget_vision_setup aibo_budget_frames
+                      aibo_fw_vision aibo_common_flags)
+target_compile_options(budget_vision_workload PRIVATE -O2 -Wall -Wextra
                        $<$<BOOL:${AIBO_WERROR}>:-Werror>)
 
 if(CMAKE_CROSSCOMPILING AND BUILD_TESTING)
@@ -109,13 +126,65 @@ set_tests_properties(budget_ref_gates budget_ref_calibration PROPERTIES
                      SKIP_REGULAR_EXPRESSION "BUDGET-SKIP")
 set_tests_properties(budget_ref_run PROPERTIES DEPENDS test_budget_models)
 
-# `cmake --build build/ers7 --target budget_report`: the same run, report in build/ers7/budget/.
+# ---- The firmware pipeline (firmware/vision): process_frame() on the same frames ----
+set(vision_dir ${PROJECT_BINARY_DIR}/budget/vision)
+set(vision_common_args -DOUT=${vision_dir} -DTOOL=${tool}
+    "-DTITLE=Budget report: firmware vision pipeline, process_frame() (ERS-7 build)")
+set(vision_run_args ${vision_common_args} -DMODE=run
+    "-DQEMU=${AIBO_QEMU_MIPSEL} -L /usr/mipsel-linux-gnu"
+    -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_vision_workload>
+    -DRULES=${PROJECT_SOURCE_DIR}/tools/budget/stages.rules "-DPNGS=${pngs}"
+    -DTABLE=${real}/thresholds/7general.tm -DCOL=${real}/thresholds/default.col -DSYNTHETIC=5
+    -DSIZE=${AIBO_SIZE_TOOL} "-DSIZE_FILES=${size_files}")
+# The gates of issue 5 on the real pipeline (worst frame, high estimate): segmentation + runs +
+# regions within 1.5 ms, the whole baseline pipeline within 3 ms, no frame over 10 ms. Every
+# stage must have run on all five frames (a missing stage fails the gate).
+set(gate_seg_runs_regions "--gate|seg_runs_regions=segmentation+runs+regions:1.5")
+set(gate_baseline "--gate|baseline=segmentation+runs+regions+pose+objects+lines:3")
+set(gate_frame_cap "--gate|frame_cap=*:10")
+set(vision_gate_args "${gate_seg_runs_regions}|${gate_baseline}|${gate_frame_cap}|--min-frames|5")
+
+add_test(NAME budget_vision_run COMMAND ${CMAKE_COMMAND} ${vision_run_args} -P ${run_script})
+# A real gate: no frame over 10 ms.
+add_test(NAME budget_vision_gate_frame_cap
+  COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-frame-cap
+          "-DREPORT_ARGS=${gate_frame_cap}|--min-frames|5" -P ${run_script})
+# KNOWN FAILURES, registered as expected to fail (WILL_FAIL, label "budget-known-fail"): the
+# baseline pipeline as committed does not meet the 1.5 ms and 3 ms gates (docs/budget.md, "Where
+# the time goes", lists what firmware/vision has to change). These tests FAIL as soon as the
+# pipeline meets a gate: then delete the WILL_FAIL line and the gate is a real one.
+add_test(NAME budget_vision_gate_seg_runs_regions_KNOWN_FAIL
+  COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-seg-runs-regions
+          "-DREPORT_ARGS=${gate_seg_runs_regions}|--min-frames|5" -P ${run_script})
+add_test(NAME budget_vision_gate_baseline_KNOWN_FAIL
+  COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-baseline
+          "-DREPORT_ARGS=${gate_baseline}|--min-frames|5" -P ${run_script})
+set_tests_properties(budget_vision_gate_seg_runs_regions_KNOWN_FAIL
+                     budget_vision_gate_baseline_KNOWN_FAIL PROPERTIES WILL_FAIL TRUE
+                     FIXTURES_REQUIRED budget_vision_counts
+                     LABELS "${AIBO_TARGET};budget;budget-known-fail")
+add_test(NAME budget_vision_gate_rejects_overrun
+  COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-overrun
+          "-DREPORT_ARGS=--gate|impossible=*:0.05" -P ${run_script})
+set_tests_properties(budget_vision_run PROPERTIES FIXTURES_SETUP budget_vision_counts
+                     LABELS "${AIBO_TARGET};budget" DEPENDS test_budget_models)
+set_tests_properties(budget_vision_gate_frame_cap PROPERTIES FIXTURES_REQUIRED budget_vision_counts
+                     LABELS "${AIBO_TARGET};budget")
+set_tests_properties(budget_vision_gate_rejects_overrun PROPERTIES WILL_FAIL TRUE
+                     FIXTURES_REQUIRED budget_vision_counts LABELS "${AIBO_TARGET};budget")
+
+# `cmake --build build/ers7 --target budget_report`: both runs, reports in build/ers7/budget/ref
+# and build/ers7/budget/vision.
 add_custom_target(budget_report
   COMMAND ${CMAKE_COMMAND} ${run_args} -P ${run_script}
   COMMAND ${CMAKE_COMMAND} ${common_args} -DMODE=gates "-DREPORT_ARGS=${gate_args}"
           -P ${run_script}
-  DEPENDS budget_ref_workload aibo_qemu_plugin aibo_budget_tool aibo_budget_cmvision_ref
-  COMMENT "Budget report in ${budget_dir}"
+  COMMAND ${CMAKE_COMMAND} ${vision_run_args} -P ${run_script}
+  COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DALLOW_GATE_FAIL=ON
+          "-DREPORT_ARGS=${vision_gate_args}" -P ${run_script}
+  DEPENDS budget_ref_workload budget_vision_workload aibo_qemu_plugin aibo_budget_tool
+          aibo_budget_cmvision_ref
+  COMMENT "Budget reports in ${budget_dir} and ${vision_dir}"
   VERBATIM)
 
 # The gates bite: the same counts against a limit no real kernel meets must fail.

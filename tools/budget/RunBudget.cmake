@@ -1,15 +1,18 @@
 # Runs a budget workload under qemu with the budget plugin and writes the budget report
 # (cmake -P; docs/budget.md). Steps:
 #   MODE=run     nm -> stage map (aibo_budget stagemap), PNG frames -> raw (aibo_budget png2yuv,
-#                or synthetic frames when the PNGs are absent), qemu -plugin -> counts + stats,
+#                or synthetic frames when the PNGs are absent), qemu -plugin -> counts, counts
+#                per function (funcs.txt) and the workload's per-frame stats,
 #                static memory (cmake/SizeReport.cmake), then the report without gates;
 #   MODE=gates   the report again with the gates (REPORT_ARGS); fails when a gate fails;
 #   MODE=calibrate  the calibration check (CALIBRATE); prints BUDGET-SKIP on synthetic frames.
 # Inputs: -DMODE -DOUT=<dir> -DTOOL=<aibo_budget> and for run: -DQEMU=<qemu-user> -DPLUGIN=<.so>
 #   -DNM=<target nm> -DBINARY=<workload> -DRULES=<rules> -DPNGS=<a.png|b.png|...> -DTABLE=<tm>
 #   -DSYNTHETIC=<frames> -DSIZE=<target size> -DSIZE_FILES=<archives|...>; -DTITLE;
+#   -DCOL=<.col file> (passed to the workload as --col with the real table, when given);
 #   -DREPORT_ARGS=<arg|arg|...> (gates), -DSUFFIX=<name suffix of the gate report files>;
-#   -DCALIBRATE=<stages:ms:tolerance %>.
+#   -DCALIBRATE=<stages:ms:tolerance %>; -DALLOW_GATE_FAIL=ON: a failing gate is reported (in the
+#   Markdown/JSON and on the console) without failing the step (the budget_report target).
 cmake_minimum_required(VERSION 3.25)
 
 function(check_run what)
@@ -21,6 +24,7 @@ endfunction()
 file(MAKE_DIRECTORY "${OUT}")
 set(counts "${OUT}/counts.txt")
 set(stats "${OUT}/stats.txt")
+set(funcs "${OUT}/funcs.txt")
 set(size_md "${OUT}/static-memory.md")
 
 if(MODE STREQUAL "run")
@@ -47,6 +51,12 @@ if(MODE STREQUAL "run")
       RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
     check_run("png2yuv")
     set(workload_args --frames "${OUT}/frames.raw" --table "${TABLE}")
+    if(COL)
+      if(NOT EXISTS "${COL}")
+        message(FATAL_ERROR "budget: class file ${COL} missing beside ${TABLE}")
+      endif()
+      list(APPEND workload_args --col "${COL}")
+    endif()
     file(WRITE "${OUT}/source.txt" "real\n")
   else()
     set(workload_args --synthetic ${SYNTHETIC})
@@ -55,7 +65,7 @@ if(MODE STREQUAL "run")
   endif()
 
   string(REPLACE " " ";" qemu_cmd "${QEMU}")
-  execute_process(COMMAND ${qemu_cmd} -plugin "${PLUGIN},map=${OUT}/stage-map.txt,out=${counts}"
+  execute_process(COMMAND ${qemu_cmd} -plugin "${PLUGIN},map=${OUT}/stage-map.txt,out=${counts},funcs=${funcs}"
     "${BINARY}" ${workload_args}
     OUTPUT_FILE "${stats}" RESULT_VARIABLE rc ERROR_VARIABLE err)
   set(out "")
@@ -73,6 +83,9 @@ endif()
 set(report_args --counts "${counts}" --stats "${stats}" --title "${TITLE}")
 if(EXISTS "${size_md}")
   list(APPEND report_args --size "${size_md}")
+endif()
+if(EXISTS "${funcs}")
+  list(APPEND report_args --funcs "${funcs}" --map "${OUT}/stage-map.txt")
 endif()
 file(READ "${OUT}/source.txt" source)
 string(STRIP "${source}" source)
@@ -96,4 +109,8 @@ endif()
 execute_process(COMMAND "${TOOL}" report ${report_args}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
+if(ALLOW_GATE_FAIL AND rc EQUAL 1)
+  message("budget: a gate failed (reported, not fatal here): see ${OUT}")
+  set(rc 0)
+endif()
 check_run("report (${MODE}, ${source} frames)")

@@ -8,11 +8,13 @@
 //                      --md <out.md> --json <out.json> [--title <text>]
 //                      [--gate <name>=<stage>[+<stage>...]:<ms>]...
 //                      [--calibrate <stage>[+<stage>...]:<measured ms>:<tolerance %>]
-//                      [--min-frames <n>]
+//                      [--min-frames <n>] [--funcs <plugin funcs file> --map <stage map>]
 //       Per-stage counts and low/central/high estimates (cost_model.h) per frame and in the
 //       mean, the frame total against 33.3 ms, static memory; gates on the per-frame HIGH
 //       estimate (the worst frame must pass). `*` as a stage list means every budget stage.
-//       Exit status 1 when a gate or the calibration fails, 2 on bad input.
+//       With --funcs/--map, also the costliest functions per budget stage (where the
+//       instructions and misses go). Exit status 1 when a gate or the calibration fails, 2 on
+//       bad input.
 //
 // Host code: the standard library, libpng; built with the host compiler in every build
 // (tools/budget/CMakeLists.txt), including the ERS-7 cross build.
@@ -153,6 +155,66 @@ bool parse_counts(const std::string& text, CountsFile* cf) {
   return header;
 }
 
+// Per-function counts from the plugin's funcs= file, named through the stage map.
+struct FuncRow {
+  std::string stage, name;
+  Counts c;
+};
+
+std::string short_name(std::string n) {
+  const std::string anon = "(anonymous namespace)";
+  for (auto p = n.find(anon); p != std::string::npos; p = n.find(anon)) n.replace(p, anon.size(), "{anon}");
+  const auto paren = n.find('(');
+  return paren == std::string::npos ? n : n.substr(0, paren);
+}
+
+std::vector<FuncRow> parse_funcs(const std::string& funcs, const std::string& map, bool* ok) {
+  std::map<std::uint64_t, std::string> names;
+  {
+    std::istringstream in(map);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream ls(line);
+      std::string start, end, stage, name;
+      if (!(ls >> start >> end >> stage)) continue;
+      std::getline(ls, name);
+      names[std::stoull(start, nullptr, 16)] = short_name(aibo::budget::trim(name));
+    }
+  }
+  std::map<int, std::string> stage_names;
+  std::map<std::pair<int, std::string>, Counts> acc;
+  std::istringstream in(funcs);
+  std::string line;
+  *ok = false;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string kind;
+    ls >> kind;
+    if (kind == "budget-funcs") {
+      *ok = true;
+    } else if (kind == "stage") {
+      int id;
+      std::string name;
+      if (ls >> id >> name) stage_names[id] = name;
+    } else if (kind == "fn") {
+      int stage;
+      std::string start;
+      Counts c;
+      if (ls >> stage >> start >> c.insns >> c.loads >> c.stores >> c.l1i_misses >> c.l1d_misses >>
+          c.l2_misses >> c.l2_writebacks) {
+        const std::uint64_t a = std::stoull(start, nullptr, 16);
+        const std::string name = a == 0 ? "(outside every function)"
+                                 : names.count(a) ? names[a] : ("0x" + start);
+        acc[{stage, name}] += c;  // functions with the same short name (overloads) merge
+      }
+    }
+  }
+  std::vector<FuncRow> rows;
+  for (const auto& [k, c] : acc) rows.push_back(FuncRow{stage_names[k.first], k.second, c});
+  return rows;
+}
+
 struct FrameStats {
   long runs = -1, regions = -1;
 };
@@ -236,7 +298,7 @@ struct Gate {
 int cmd_report(const std::vector<std::string>& args) {
   std::string counts_path, stats_path, size_path, md_path, json_path, title = "Budget report";
   std::vector<Gate> gates;
-  std::string calibrate;
+  std::string calibrate, funcs_path, map_path;
   int min_frames = 1;
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     const std::string& a = args[i];
@@ -249,6 +311,8 @@ int cmd_report(const std::vector<std::string>& args) {
     else if (a == "--title") title = v;
     else if (a == "--calibrate") calibrate = v;
     else if (a == "--min-frames") min_frames = std::atoi(v.c_str());
+    else if (a == "--funcs") funcs_path = v;
+    else if (a == "--map") map_path = v;
     else if (a == "--gate") {
       const auto eq = v.find('=');
       const auto colon = v.rfind(':');
@@ -377,6 +441,57 @@ int cmd_report(const std::vector<std::string>& args) {
        << ", \"ms_high\": " << fmt(e.high_ms, 4) << "}" << (i + 1 < frames.size() ? ",\n" : "\n");
   }
   js << "  ],\n";
+
+  // Per function: where each stage's instructions and misses go.
+  js << "  \"functions\": [";
+  if (!funcs_path.empty() && !map_path.empty()) {
+    bool okf = false, okm = false;
+    const std::string ft = read_text(funcs_path, &okf), mt = read_text(map_path, &okm);
+    bool okp = false;
+    std::vector<FuncRow> fr = okf && okm ? parse_funcs(ft, mt, &okp) : std::vector<FuncRow>{};
+    if (!okp) {
+      std::cerr << "report: cannot read the function counts " << funcs_path << "\n";
+      return 2;
+    }
+    std::map<std::string, double> stage_central;
+    for (const auto& r : fr) stage_central[r.stage] += aibo::budget::estimate(r.c).central_ms;
+    std::vector<FuncRow> shown;
+    for (const auto& r : fr) {
+      if (!is_budget_stage(r.stage)) continue;
+      // Everything above 1 % of its stage, so the table stays short.
+      if (aibo::budget::estimate(r.c).central_ms < 0.01 * stage_central[r.stage]) continue;
+      shown.push_back(r);
+    }
+    std::sort(shown.begin(), shown.end(), [](const FuncRow& a, const FuncRow& b) {
+      if (a.stage != b.stage) return a.stage < b.stage;
+      return a.c.insns > b.c.insns;
+    });
+    md << "\n## Per function (mean per frame; functions above 1 % of their stage)\n\n"
+          "Helpers count under the stage they ran for (inherited, see docs/budget.md); code "
+          "inlined into a function counts for it.\n\n| stage | function | instructions | loads | "
+          "stores | L1 I misses | L1 D misses | L2 misses | ms central | ms high | share of "
+          "stage |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+      const auto& r = shown[i];
+      const Estimate e = aibo::budget::estimate(r.c);
+      auto mean = [&](std::uint64_t v) { return static_cast<double>(v) / nf; };
+      const double share = stage_central[r.stage] > 0 ? 100.0 * e.central_ms / stage_central[r.stage] : 0;
+      md << "| " << r.stage << " | `" << r.name << "` | " << fmt(mean(r.c.insns), 0) << " | "
+         << fmt(mean(r.c.loads), 0) << " | " << fmt(mean(r.c.stores), 0) << " | "
+         << fmt(mean(r.c.l1i_misses), 0) << " | " << fmt(mean(r.c.l1d_misses), 0) << " | "
+         << fmt(mean(r.c.l2_misses), 0) << " | " << fmt(e.central_ms / nf) << " | "
+         << fmt(e.high_ms / nf) << " | " << fmt(share, 1) << " % |\n";
+      js << (i ? ",\n    " : "\n    ") << "{\"stage\": \"" << json_escape(r.stage)
+         << "\", \"function\": \"" << json_escape(r.name) << "\", \"instructions\": "
+         << fmt(mean(r.c.insns), 1) << ", \"loads\": " << fmt(mean(r.c.loads), 1)
+         << ", \"stores\": " << fmt(mean(r.c.stores), 1) << ", \"l1i_misses\": "
+         << fmt(mean(r.c.l1i_misses), 1) << ", \"l1d_misses\": " << fmt(mean(r.c.l1d_misses), 1)
+         << ", \"l2_misses\": " << fmt(mean(r.c.l2_misses), 1) << ", \"ms_central\": "
+         << fmt(e.central_ms / nf, 4) << ", \"ms_high\": " << fmt(e.high_ms / nf, 4) << "}";
+    }
+    if (!shown.empty()) js << "\n  ";
+  }
+  js << "],\n";
 
   // Gates.
   int failures = 0;

@@ -17,12 +17,18 @@
  * Addresses outside every range inherit too. Nothing is added to the firmware: the markers are
  * functions of the measuring harness.
  *
- * Arguments: -plugin budget_plugin.so,map=<stage map>,out=<counts file>
+ * Arguments: -plugin budget_plugin.so,map=<stage map>,out=<counts file>[,funcs=<file>]
  * Output (text, one record per line, read by `aibo_budget report`):
  *     budget-counts 1
  *     stage <id> <name>
  *     count <frame> <stage id> <insns> <loads> <stores> <l1i> <l1d> <l2> <l2 writebacks>
  * Frame 0 is everything before the first marker (start-up, table loading).
+ * With funcs=, a second file breaks the same counts down by function (the stage-map range the
+ * block belongs to) and running stage, summed over every frame after frame 0:
+ *     budget-funcs 1
+ *     stage <id> <name>
+ *     fn <stage id> <range start hex> <insns> <loads> <stores> <l1i> <l1d> <l2> <l2 writebacks>
+ * Code outside every range is reported at range start 0.
  *
  * The plugin is host code and runs single-threaded guests only (the budget workloads are).
  *
@@ -89,6 +95,9 @@ static size_t g_nranges;
 static char g_stage_names[MAX_STAGES][MAX_STAGE_NAME];
 static int g_nstages;
 static int g_dma_stage = -1; /* stage id under which DMA work is reported (never cache-modelled) */
+static cm_counts* g_fn_counts; /* [range + 1][stage], only with funcs=; slot 0 = outside ranges */
+static size_t g_fn_current;    /* range slot of the running block */
+static char g_funcs_path[4096];
 
 /* Per translation block, computed once at translation. */
 typedef struct tb_info {
@@ -97,6 +106,7 @@ typedef struct tb_info {
   uint32_t n_insns;
   int stage;        /* stage id, or STAGE_INHERIT / STAGE_FRAME / STAGE_DMA */
   int is_entry;     /* first block of its function (frame markers count only there) */
+  size_t fn_slot;   /* 1 + index of its range in g_ranges, 0 outside every range */
 } tb_info;
 
 /* ---- counters ---- */
@@ -193,10 +203,27 @@ static cm_counts* counts_at(size_t frame, int stage) {
   return &g_counts[frame * MAX_STAGES + (size_t)stage];
 }
 
+static void add_counts(cm_counts* a, const cm_counts* b) {
+  a->insns += b->insns;
+  a->loads += b->loads;
+  a->stores += b->stores;
+  a->l1i_misses += b->l1i_misses;
+  a->l1d_misses += b->l1d_misses;
+  a->l2_misses += b->l2_misses;
+  a->l2_writebacks += b->l2_writebacks;
+}
+
+/* Adds one event's counts to its stage and frame, and to its function when asked for. */
+static void account(const cm_counts* d) {
+  add_counts(counts_at(g_frame, g_current), d);
+  if (g_fn_counts && g_frame > 0)
+    add_counts(&g_fn_counts[g_fn_current * MAX_STAGES + (size_t)g_current], d);
+}
+
 /* ---- callbacks ---- */
 static void on_tb_exec(unsigned int vcpu, void* udata) {
   const tb_info* t = (const tb_info*)udata;
-  cm_counts* n;
+  cm_counts d;
   (void)vcpu;
   if (t->stage == STAGE_FRAME) {
     if (t->is_entry) ++g_frame;
@@ -209,28 +236,32 @@ static void on_tb_exec(unsigned int vcpu, void* udata) {
     g_in_dma = 0;
     g_current = t->stage;
   }
-  n = counts_at(g_frame, g_current);
-  n->insns += t->n_insns;
-  if (!g_in_dma) cm_hier_fetch(&g_cache, t->vaddr, t->bytes, n);
+  g_fn_current = t->fn_slot;
+  memset(&d, 0, sizeof d);
+  d.insns = t->n_insns;
+  if (!g_in_dma) cm_hier_fetch(&g_cache, t->vaddr, t->bytes, &d);
+  account(&d);
 }
 
 static void on_mem(unsigned int vcpu, qemu_plugin_meminfo_t info, uint64_t vaddr, void* udata) {
   uint32_t bytes = 1u << qemu_plugin_mem_size_shift(info);
   int store = qemu_plugin_mem_is_store(info) ? 1 : 0;
-  cm_counts* n = counts_at(g_frame, g_current);
+  cm_counts d;
   (void)vcpu;
   (void)udata;
+  memset(&d, 0, sizeof d);
   if (g_in_dma) {
     /* The device's writes bypass the caches; the CPU's copy loop is not robot work either. */
     if (store) cm_hier_invalidate(&g_cache, vaddr, bytes);
     if (store) {
-      ++n->stores;
+      ++d.stores;
     } else {
-      ++n->loads;
+      ++d.loads;
     }
-    return;
+  } else {
+    cm_hier_data(&g_cache, vaddr, bytes, store, &d);
   }
-  cm_hier_data(&g_cache, vaddr, bytes, store, n);
+  account(&d);
 }
 
 static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
@@ -251,6 +282,7 @@ static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
   r = find_range(t->vaddr);
   t->stage = r ? r->stage : STAGE_INHERIT;
   t->is_entry = r ? (r->start == t->vaddr) : 0;
+  t->fn_slot = r ? (size_t)(r - g_ranges) + 1u : 0u;
   /* Translation blocks live as long as the guest; this small record does too. */
   qemu_plugin_register_vcpu_tb_exec_cb(tb, on_tb_exec, QEMU_PLUGIN_CB_NO_REGS, t);
   for (i = 0; i < n; ++i) {
@@ -294,6 +326,29 @@ static void on_guest_exit(qemu_plugin_id_t id, void* udata) {
   }
 #undef EMIT
   if (f) fclose(f);
+  if (g_fn_counts) {
+    size_t slot;
+    FILE* ff = fopen(g_funcs_path, "w");
+    if (!ff) {
+      qemu_plugin_outs("budget_plugin: cannot write the funcs file\n");
+      return;
+    }
+    fprintf(ff, "budget-funcs 1\n");
+    for (s = 0; s < g_nstages; ++s) fprintf(ff, "stage %d %s\n", s, g_stage_names[s]);
+    for (slot = 0; slot <= g_nranges; ++slot) {
+      for (s = 0; s < g_nstages; ++s) {
+        const cm_counts* n = &g_fn_counts[slot * MAX_STAGES + (size_t)s];
+        if (n->insns == 0 && n->loads == 0 && n->stores == 0) continue;
+        fprintf(ff, "fn %d %llx %llu %llu %llu %llu %llu %llu %llu\n", s,
+                (unsigned long long)(slot ? g_ranges[slot - 1].start : 0u),
+                (unsigned long long)n->insns, (unsigned long long)n->loads,
+                (unsigned long long)n->stores, (unsigned long long)n->l1i_misses,
+                (unsigned long long)n->l1d_misses, (unsigned long long)n->l2_misses,
+                (unsigned long long)n->l2_writebacks);
+      }
+    }
+    fclose(ff);
+  }
 }
 
 __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t id,
@@ -307,6 +362,8 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
       map = argv[i] + 4;
     } else if (strncmp(argv[i], "out=", 4) == 0) {
       snprintf(g_out_path, sizeof g_out_path, "%s", argv[i] + 4);
+    } else if (strncmp(argv[i], "funcs=", 6) == 0) {
+      snprintf(g_funcs_path, sizeof g_funcs_path, "%s", argv[i] + 6);
     } else {
       fprintf(stderr, "budget_plugin: unknown argument '%s'\n", argv[i]);
       return -1;
@@ -318,6 +375,11 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
     return -1;
   }
   if (cm_hier_init_rm7000(&g_cache) != 0) return -1;
+  if (g_funcs_path[0]) {
+    /* One record per function and stage: a few MB for a binary of a few thousand functions. */
+    g_fn_counts = (cm_counts*)calloc((g_nranges + 1u) * MAX_STAGES, sizeof(cm_counts));
+    if (!g_fn_counts) return -1;
+  }
   g_current = 0;
   qemu_plugin_register_vcpu_tb_trans_cb(id, on_tb_trans);
   qemu_plugin_register_atexit_cb(id, on_guest_exit, NULL);
