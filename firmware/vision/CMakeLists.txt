@@ -15,7 +15,7 @@ aibo_firmware_library(aibo_fw_vision
     src/objects.cpp
     src/lines.cpp
     src/vision_frame.cpp
-  DEPENDS aibo_hal aibo_fw_runtime)
+  DEPENDS aibo_hal aibo_fixed_point aibo_fw_runtime)
 
 # Host-side helpers for tests, benchmarks and tools (not firmware): CSV samples, synthetic labelled
 # frames; PNG reading and writing where libpng is available (host builds).

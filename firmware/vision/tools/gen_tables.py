@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates firmware/vision/src/vision_tables.inc: the constant tables of the vision firmware.
+"""Generates firmware/vision/src/vision_tables.inc: the LAB conversion tables of the vision firmware.
 
 The firmware may not use floating point, so tables of transcendental values are computed here
 (double precision, rounded to nearest) and committed together with this generator. The tests
@@ -32,17 +32,5 @@ for i in range(1025):
 out.append("constexpr std::int32_t kLabFQ16[1025] = {")
 for i in range(0, 1025, 10):
     out.append("    " + ", ".join(str(x) for x in f[i:i + 10]) + ",")
-out.append("};")
-# sin over a quarter wave, 256 intervals, Q15.
-s = [rnd(math.sin(i * math.pi / 512.0) * 32768) for i in range(257)]
-out.append("constexpr std::int32_t kSinQuarterQ15[257] = {")
-for i in range(0, 257, 12):
-    out.append("    " + ", ".join(str(x) for x in s[i:i + 12]) + ",")
-out.append("};")
-# atan(i/256) for i = 0..256, micro-radians.
-a = [rnd(math.atan(i / 256.0) * 1e6) for i in range(257)]
-out.append("constexpr std::int32_t kAtanMicroRad[257] = {")
-for i in range(0, 257, 12):
-    out.append("    " + ", ".join(str(x) for x in a[i:i + 12]) + ",")
 out.append("};")
 print("\n".join(out))

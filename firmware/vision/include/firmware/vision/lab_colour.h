@@ -9,7 +9,7 @@
 // Output in Q4 (1/16 of a LAB unit): L 0..1600, a and b about -1400..1600.
 // Error against a double-precision reference of the same formulas (RGB not rounded): stated and
 // checked in tests/vision/test_lab_colour.cpp (max |dL|, |da|, |db| below 1.0 LAB unit over every
-// YCbCr code; the 8-bit RGB rounding dominates). Memory: 5.1 KB of constant tables. No overflow:
+// YCbCr code; the 8-bit RGB rounding dominates). Memory: 7.2 KB of constant tables. No overflow:
 // every intermediate is bounded by 2^28.
 #ifndef AIBO_FIRMWARE_VISION_LAB_COLOUR_H
 #define AIBO_FIRMWARE_VISION_LAB_COLOUR_H

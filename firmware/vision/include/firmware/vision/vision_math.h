@@ -1,11 +1,9 @@
-// Integer trigonometry and square roots for the vision geometry (private to firmware/vision until
-// the project's fixed_point library is committed; then these forward to it).
-//
-// Angles are micro-radians in int32 (OPEN-R's joint unit). sin/cos return Q14 (16384 = 1.0),
-// from a 257-entry quarter-wave table (Q15) with linear interpolation: error below 2e-5 before the
-// final rounding to Q14. atan2 returns micro-radians in [-pi, pi] from a 257-entry atan table over
-// [0, 1] (Q24 ratio, linear interpolation): error below 3 micro-radians for any int64 inputs.
-// isqrt64 is exact (floor). Memory: 2 KB of constant tables. No overflow for any int32 input.
+// Integer trigonometry and square roots for the vision geometry, in the units the vision code
+// uses: angles in micro-radians (int32, OPEN-R's joint unit) and Q14 sines (16384 = 1.0). A thin
+// layer over the project's fixed_point library (fixed_point/trig.h, elementary.h): sin/cos are
+// fixed_point's binary-angle sine (error 3e-9) rounded to Q14; atan2 is its CORDIC atan2 (error
+// 3.5e-8 rad) in micro-radians, rounded, for any int64 coordinates (scaled into 32 bits first);
+// isqrt64 is exact (floor). Memory: none of its own. No overflow for any input.
 #ifndef AIBO_FIRMWARE_VISION_VISION_MATH_H
 #define AIBO_FIRMWARE_VISION_VISION_MATH_H
 
