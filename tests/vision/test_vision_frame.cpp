@@ -185,3 +185,37 @@ TEST_F(VisionFrame, OverflowingPoolsAreFlaggedAndTheResultStaysValid) {
 
 }  // namespace
 }  // namespace aibo::vision
+
+namespace aibo::vision {
+namespace {
+
+// The HAL's checked view gives the same result as the raw bytes, and an empty view is refused.
+TEST_F(VisionFrame, HalFrameViewGivesTheSameResult) {
+  host::SceneSpec spec;
+  spec.seed = 9;
+  const auto bytes = host::to_openr_frame(host::synthetic_scene(spec, nullptr));
+  hal::FrameView view;
+  ASSERT_EQ(
+      hal::FrameView::make(bytes.data(), bytes.size(), hal::openr_high_layer_geometry(), &view),
+      hal::Status::kOk);
+  auto ws = std::make_unique<VisionWorkspace>();
+  auto a = std::make_unique<FrameResult>();
+  auto b = std::make_unique<FrameResult>();
+  const VisionParams params;
+  FrameStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = process_frame(view, kPose, *cube_, params, *ws, *a));
+  ASSERT_EQ(st, FrameStatus::kOk);
+  ASSERT_EQ(process_frame(bytes.data(), bytes.size(), 24, 208, 160, kPose, *cube_, params, *ws, *b),
+            FrameStatus::kOk);
+  EXPECT_EQ(a->objects.count, b->objects.count);
+  EXPECT_EQ(a->run_count, b->run_count);
+  EXPECT_EQ(a->lines.line_count, b->lines.line_count);
+  for (int i = 0; i < a->objects.count; ++i)
+    EXPECT_EQ(a->objects.objects[i].distance_mm, b->objects.objects[i].distance_mm);
+  EXPECT_EQ(process_frame(hal::FrameView(), kPose, *cube_, params, *ws, *a),
+            FrameStatus::kNullFrame);
+  EXPECT_EQ(a->objects.count, 0);
+}
+
+}  // namespace
+}  // namespace aibo::vision

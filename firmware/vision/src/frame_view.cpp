@@ -39,4 +39,16 @@ FrameStatus openr_frame_view(const std::uint8_t* data, std::size_t bytes, std::u
   return FrameStatus::kOk;
 }
 
+FrameStatus frame_from_hal(const hal::FrameView& view, YCbCrFrame* out) {
+  if (out == nullptr || !view.valid()) return FrameStatus::kNullFrame;
+  out->y = view.y_row(0);
+  out->cb = view.cb_row(0);
+  out->cr = view.cr_row(0);
+  out->width = view.width();
+  out->height = view.height();
+  out->row_stride = hal::openr::kRowStride;
+  out->tag_row = true;
+  return FrameStatus::kOk;
+}
+
 }  // namespace aibo::vision

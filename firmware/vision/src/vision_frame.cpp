@@ -2,10 +2,9 @@
 
 namespace aibo::vision {
 
-FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
-                          std::int32_t width, std::int32_t height, const CameraPose& pose,
-                          const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
-                          FrameResult& out) {
+namespace {
+
+void clear_result(FrameResult& out) {
   out.status = FrameStatus::kOk;
   out.reserved = 0;
   out.flags = 0;
@@ -21,18 +20,16 @@ FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint
   out.lines.intersection_count = 0;
   out.lines.chains_truncated = false;
   out.lines.lines_truncated = false;
+}
 
-  YCbCrFrame f{};
-  const FrameStatus fs = openr_frame_view(data, bytes, data_type, width, height, &f);
-  if (fs != FrameStatus::kOk) {
-    out.status = fs;
-    return fs;
-  }
+FrameStatus run_pipeline(const YCbCrFrame& f, const CameraPose& pose, const DefaultCube& cube,
+                         const VisionParams& params, VisionWorkspace& ws, FrameResult& out) {
   if (params.merge_gap_px < 0 || params.merge_gap_px > kMaxMergeGapPx || params.camera.fx_q4 <= 0 ||
       params.camera.fy_q4 <= 0) {
     out.status = FrameStatus::kBadParams;
     return out.status;
   }
+  const std::int32_t width = f.width, height = f.height;
   out.frame_width = static_cast<std::uint16_t>(width);
   out.frame_height = static_cast<std::uint16_t>(height);
 
@@ -49,12 +46,42 @@ FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint
 
   recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects);
   if (detect_lines(ws.labels, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
+    clear_result(out);
     out.status = FrameStatus::kBadParams;
     return out.status;
   }
   if (out.lines.chains_truncated) out.flags |= kChainsTruncated;
   if (out.lines.lines_truncated) out.flags |= kLinesTruncated;
   return FrameStatus::kOk;
+}
+
+}  // namespace
+
+FrameStatus process_frame(const hal::FrameView& frame, const CameraPose& pose,
+                          const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
+                          FrameResult& out) {
+  clear_result(out);
+  YCbCrFrame f{};
+  const FrameStatus fs = frame_from_hal(frame, &f);
+  if (fs != FrameStatus::kOk) {
+    out.status = fs;
+    return fs;
+  }
+  return run_pipeline(f, pose, cube, params, ws, out);
+}
+
+FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
+                          std::int32_t width, std::int32_t height, const CameraPose& pose,
+                          const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
+                          FrameResult& out) {
+  clear_result(out);
+  YCbCrFrame f{};
+  const FrameStatus fs = openr_frame_view(data, bytes, data_type, width, height, &f);
+  if (fs != FrameStatus::kOk) {
+    out.status = fs;
+    return fs;
+  }
+  return run_pipeline(f, pose, cube, params, ws, out);
 }
 
 }  // namespace aibo::vision

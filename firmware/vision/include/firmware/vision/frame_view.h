@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "firmware/vision/colour_label.h"
+#include "hal/frame_view.h"
 #include "hal/openr_image_layout.h"
 
 namespace aibo::vision {
@@ -44,6 +45,10 @@ struct YCbCrFrame {
 
 FrameStatus openr_frame_view(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
                              std::int32_t width, std::int32_t height, YCbCrFrame* out);
+
+// The same view from the HAL's checked frame (hal/frame_view.h: H layer only); kNullFrame for an
+// empty HAL view.
+FrameStatus frame_from_hal(const hal::FrameView& view, YCbCrFrame* out);
 
 struct LabelImage {
   std::uint8_t px[kMaxHeight][kMaxWidth];  // Label values

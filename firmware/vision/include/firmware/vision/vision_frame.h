@@ -58,6 +58,12 @@ struct FrameResult {
 };
 AIBO_ERS7_SIZE(FrameResult, 3276);
 
+// From a checked HAL frame (the OPEN-R binding and host_sim hand the firmware a hal::FrameView).
+FrameStatus process_frame(const hal::FrameView& frame, const CameraPose& pose,
+                          const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
+                          FrameResult& out);
+
+// From raw OPEN-R H/M/L-layer bytes.
 FrameStatus process_frame(const std::uint8_t* data, std::size_t bytes, std::uint32_t data_type,
                           std::int32_t width, std::int32_t height, const CameraPose& pose,
                           const DefaultCube& cube, const VisionParams& params, VisionWorkspace& ws,
