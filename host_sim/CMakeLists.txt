@@ -21,6 +21,22 @@ target_compile_options(aibo_sim_core PRIVATE ${AIBO_WARNINGS})
 target_compile_definitions(aibo_sim_core PUBLIC
   AIBO_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
+# The firmware link (docs/simulator.md, "Closed loop"): the simulator plays the robot's OPEN-R
+# system and drives the binding (hal/ers7) through the shim, for every target, so the closed-loop
+# golden runs on MIPS too. The ball chaser behind the binding is firmware (gated on MIPS).
+if(TARGET aibo_openr_shim)
+  aibo_firmware_library(aibo_fw_ball_chaser SOURCES src/firmware_ball_chaser.cpp
+                        DEPENDS aibo_hal aibo_fw_vision)
+  add_library(aibo_sim_firmware STATIC src/firmware_link.cpp src/firmware_cube.cpp)
+  target_link_libraries(aibo_sim_firmware
+    PUBLIC aibo_sim_core aibo_fw_ball_chaser aibo_fw_vision aibo_hal_ers7 aibo_openr_shim
+           aibo_hal_demo
+    PRIVATE aibo_common_flags)
+  target_compile_options(aibo_sim_firmware PRIVATE ${AIBO_WARNINGS})
+  target_compile_definitions(aibo_sim_firmware PUBLIC
+    AIBO_HAL_OPENR_DIR="${PROJECT_SOURCE_DIR}/hal/ers7/openr")
+endif()
+
 if(AIBO_BUILD_SIM_TOOLS)
   find_package(PNG REQUIRED)
   find_package(JPEG REQUIRED)
@@ -29,15 +45,8 @@ if(AIBO_BUILD_SIM_TOOLS)
   target_link_libraries(aibo_sim_io PUBLIC aibo_sim_core PRIVATE PNG::PNG JPEG::JPEG aibo_common_flags)
   target_compile_options(aibo_sim_io PRIVATE ${AIBO_WARNINGS})
 
-  add_executable(aibo-sim tools/aibo_sim_main.cpp)
-  target_link_libraries(aibo-sim PRIVATE aibo_sim_io aibo_sim_core aibo_hal_sim aibo_fw_runtime
-                        aibo_common_flags)
+  add_executable(aibo-sim tools/aibo_sim_main.cpp tools/run_closed_loop.cpp)
+  target_link_libraries(aibo-sim PRIVATE aibo_sim_io aibo_sim_firmware aibo_sim_core aibo_hal_sim
+                        aibo_fw_runtime aibo_common_flags)
   target_compile_options(aibo-sim PRIVATE ${AIBO_WARNINGS})
-  # aibo-sim eval / demo (docs/evaluation.md): the vision pipeline against the ground truth.
-  add_library(aibo_sim_eval STATIC tools/eval_metrics.cpp tools/eval_core.cpp tools/eval_cli.cpp
-              tools/demo_main.cpp)
-  target_link_libraries(aibo_sim_eval PUBLIC aibo_sim_io aibo_sim_core aibo_fw_vision
-                        aibo_vision_host PRIVATE aibo_common_flags)
-  target_compile_options(aibo_sim_eval PRIVATE ${AIBO_WARNINGS})
-  target_link_libraries(aibo-sim PRIVATE aibo_sim_eval)
 endif()

@@ -1,6 +1,6 @@
 // aibo-sim: the host simulator's command line (see docs/simulator.md).
 //   aibo-sim render ...         one frame of a scenario plus its ground truth
-//   aibo-sim run ...            a closed-loop run (scripted motion for now)
+//   aibo-sim run ...            a closed-loop run: the firmware drives the robot (run_closed_loop.h)
 //   aibo-sim world check FILE   check a world file, report the first problem
 //   aibo-sim convert IN OUT     read a frame (PNG/JPEG/YUV-in-PNG/raw), write PNG or raw
 //   aibo-sim contact-sheet ...  the three scenarios at three light levels
@@ -20,8 +20,8 @@
 #include "host_sim/renderer.h"
 #include "host_sim/simulator.h"
 #include "host_sim/world_file.h"
-#include "eval_cli.h"
 #include "image_io.h"
+#include "run_closed_loop.h"
 
 namespace {
 
@@ -169,59 +169,6 @@ int cmd_render(const FrameOptions& o, const std::string& out) {
   return 0;
 }
 
-std::uint64_t fnv(std::uint64_t h, const std::uint8_t* d, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ d[i]) * 0x100000001b3ULL;
-  return h;
-}
-
-int cmd_run(const FrameOptions& o, double seconds, const std::string& out, int every) {
-  World w;
-  std::string err;
-  if (!load_scenario(o.scenario, o.scenario_dir, &w, &err)) return fail(err);
-  SimOptions so;
-  so.seed = o.seed;
-  so.lux = o.lux;
-  Simulator sim(w, so);
-  std::vector<std::uint8_t> openr(static_cast<std::size_t>(aibo::hal::openr::kFrameBytes));
-  GroundTruth t;
-  std::uint64_t digest = 0xcbf29ce484222325ULL;
-  const std::int64_t end_us = static_cast<std::int64_t>(seconds * 1e6);
-  std::FILE* log = nullptr;
-  if (!out.empty()) {
-    log = std::fopen((out + "/truth.jsonl").c_str(), "wb");
-    if (log == nullptr) return fail(out + "/truth.jsonl: cannot create (does the folder exist?)");
-  }
-  while (sim.now_us() < end_us) {
-    sim.step(scripted_motion(static_cast<double>(sim.now_us()) * 1e-6));
-    if (!sim.frame_due()) continue;
-    const std::uint32_t n = sim.frames();
-    sim.render_frame(openr.data(), &t);
-    digest = fnv(digest, openr.data(), openr.size());
-    digest = fnv(digest, t.labels.data(), t.labels.size());
-    if (log != nullptr) {
-      std::string js = truth_to_json(w, t);
-      for (char& c : js) if (c == '\n') c = ' ';
-      std::fprintf(log, "%s\n", js.c_str());
-      if (every > 0 && n % static_cast<std::uint32_t>(every) == 0) {
-        char name[64];
-        std::snprintf(name, sizeof name, "/frame%05u", n);
-        if (!write_frame_files(out + name, w, openr, t, &err)) {
-          std::fclose(log);
-          return fail(err);
-        }
-      }
-    }
-  }
-  if (log != nullptr) std::fclose(log);
-  const RobotState& s = sim.robot();
-  std::printf("%s: %.1f s simulated, %u frames, digest %016llx\n", w.name.c_str(), seconds,
-              sim.frames(), static_cast<unsigned long long>(digest));
-  std::printf("true pose (%.1f, %.1f) mm %.1f deg; odometry (%.1f, %.1f) mm %.1f deg; %u slips, %u blocked steps\n",
-              s.body.x_mm, s.body.y_mm, dm::rad_to_deg(s.body.yaw_rad), s.odom_x_mm, s.odom_y_mm,
-              dm::rad_to_deg(s.odom_yaw_rad), s.slips, s.collisions);
-  return 0;
-}
-
 int cmd_world_check(const std::string& file) {
   World w;
   std::string err;
@@ -330,17 +277,8 @@ int main(int argc, char** argv) {
   render->add_option("--out", render_out, "output prefix (PREFIX.png, _labels.png, .openr, _ids.raw, _labels.raw, _truth.json)")
       ->capture_default_str();
 
-  FrameOptions run_opt;
-  double run_seconds = 10;
-  std::string run_out;
-  int run_every = 0;
-  CLI::App* run = app.add_subcommand("run", "closed-loop run of a scenario (scripted motion)");
-  add_frame_options(run, &run_opt);
-  run->add_option("--seconds", run_seconds, "simulated time")->check(CLI::Range(0.001, 3600.0))
-      ->capture_default_str();
-  run->add_option("--out", run_out, "folder for truth.jsonl (and frames with --every)");
-  run->add_option("--every", run_every, "write every Nth frame's files into --out")
-      ->check(CLI::Range(0, 100000));
+  aibo::sim::tools::RunOptions run_opt;
+  CLI::App* run = aibo::sim::tools::add_run_command(&app, &run_opt, default_scenario_dir());
 
   CLI::App* world = app.add_subcommand("world", "world files");
   world->require_subcommand(1);
@@ -359,12 +297,10 @@ int main(int argc, char** argv) {
   sheet->add_option("--out", sheet_out, "PNG to write")->capture_default_str();
   sheet->add_option("--scenario-dir", sheet_dir, "folder of the shipped scenarios")->capture_default_str();
 
-  const aibo::eval::EvalCommands eval_cmds = aibo::eval::add_eval_commands(app, default_scenario_dir());
-
   if (argc > 1 && argv[1][0] != '-') {
     const std::string first = argv[1];
     if (first != "render" && first != "run" && first != "world" && first != "convert" &&
-        first != "contact-sheet" && first != "eval" && first != "demo") {
+        first != "contact-sheet") {
       return fail("unknown command '" + first + "' (render, run, world, convert, contact-sheet; try --help)");
     }
   }
@@ -381,10 +317,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (render->parsed()) return cmd_render(render_opt, render_out);
-  if (run->parsed()) return cmd_run(run_opt, run_seconds, run_out, run_every);
+  if (run->parsed()) return aibo::sim::tools::run_command(run_opt);
   if (check->parsed()) return cmd_world_check(check_file);
   if (convert->parsed()) return cmd_convert(conv_in, conv_format, conv_out);
   if (sheet->parsed()) return cmd_contact_sheet(sheet_dir, sheet_out);
-  if (eval_cmds.parsed()) return eval_cmds.run();
   return fail("no command (try --help)");
 }
