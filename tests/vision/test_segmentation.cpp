@@ -92,6 +92,46 @@ TEST(Segmentation, FusedPassEqualsSeparatePasses) {
   EXPECT_TRUE(g.blocks("scene_labels", a->px, sizeof a->px, 208 * 16));
 }
 
+// The fused pass detects runs inside the lookup loop; it must still equal the two passes when the
+// run pool overflows (whole rows dropped) and on the generic (non-208) path and the tag row.
+TEST(Segmentation, FusedPassEqualsSeparatePassesOnOverflowAndSmallLayers) {
+  auto cube = chroma_cube();
+  for (int w : {208, 104}) {
+    const int h = w == 208 ? 160 : 80;
+    host::HostImage img;
+    img.width = w;
+    img.height = h;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int k = (x + y + (x * y) % 3) % 3;  // pink, blue, unknown mixed pixel by pixel
+        img.y.push_back(100);
+        img.cb.push_back(k == 1 ? 230 : 128);
+        img.cr.push_back(k == 0 ? 230 : 128);
+      }
+    const auto bytes = host::to_openr_frame(img);
+    YCbCrFrame f;
+    ASSERT_EQ(openr_frame_view(bytes.data(), bytes.size(), 24, w, h, &f), FrameStatus::kOk);
+    auto a = std::make_unique<LabelImage>();
+    auto b = std::make_unique<LabelImage>();
+    auto ra = std::make_unique<RunList>();
+    auto rb = std::make_unique<RunList>();
+    for (LabelMask mask : {kAllLabels, kObjectLabels}) {
+      segment_frame(f, *cube, *a);
+      encode_runs(*a, mask, *ra);
+      segment_and_encode(f, *cube, mask, *b, *rb);
+      if (w == 208 && mask == kAllLabels) {
+        EXPECT_TRUE(ra->truncated);
+      }
+      for (int y = 0; y < h; ++y) ASSERT_EQ(std::memcmp(a->px[y], b->px[y], w), 0) << y;
+      ASSERT_EQ(ra->count, rb->count);
+      ASSERT_EQ(ra->rows_complete, rb->rows_complete);
+      ASSERT_EQ(ra->truncated, rb->truncated);
+      EXPECT_EQ(std::memcmp(ra->runs, rb->runs, sizeof(aibo::vision::Run) * ra->count), 0);
+      EXPECT_EQ(std::memcmp(ra->row_start, rb->row_start, sizeof ra->row_start[0] * (h + 1)), 0);
+    }
+  }
+}
+
 // The five real ERS-7 frames through the imported 7general.tm (host: the frames are PNGs).
 TEST(Segmentation, RealErs7FramesThroughTheImportedTable) {
 #if !defined(AIBO_VISION_HAVE_PNG)
