@@ -33,6 +33,13 @@ if(TARGET aibo_openr_shim)
            aibo_hal_demo
     PRIVATE aibo_common_flags)
   target_compile_options(aibo_sim_firmware PRIVATE ${AIBO_WARNINGS})
+  # The firmware classes have no RTTI (-fno-rtti), so UBSan's vptr check, which needs their
+  # typeinfo, cannot be used by host code that calls them (source options come after the
+  # sanitizer flags on the command line).
+  if(AIBO_SANITIZE)
+    set_source_files_properties(src/firmware_link.cpp src/firmware_cube.cpp
+                                tools/run_closed_loop.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  endif()
   target_compile_definitions(aibo_sim_firmware PUBLIC
     AIBO_HAL_OPENR_DIR="${PROJECT_SOURCE_DIR}/hal/ers7/openr")
 endif()

@@ -6,6 +6,9 @@ aibo_test(test_host_sim
 # The closed loop through the OPEN-R binding and its shim, on every target (golden digest).
 if(TARGET aibo_sim_firmware)
   aibo_test(test_host_sim_closed_loop SOURCES test_closed_loop.cpp LIBS aibo_sim_firmware)
+  if(AIBO_SANITIZE)  # no vptr check against the firmware's RTTI-less classes (host_sim/CMakeLists.txt)
+    set_source_files_properties(test_closed_loop.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  endif()
 endif()
 if(AIBO_BUILD_SIM_TOOLS)
   aibo_test(test_host_sim_tools
