@@ -49,6 +49,11 @@ bool encode_row(const std::uint8_t* labels, std::int32_t width, std::int32_t row
 
 }  // namespace run_detail
 
+void segment_and_encode(const YCbCrFrame& f, const DefaultCube& cube, LabelMask mask,
+                        LabelImage& img, RunList& out) {
+  run_detail::segment_and_encode_impl(f, cube, mask, img, out);
+}
+
 void encode_runs(const LabelImage& img, LabelMask mask, RunList& out) {
   run_detail::begin(out, img.height);
   std::int32_t done = 0;

@@ -66,10 +66,20 @@ namespace run_detail {
 // means the bands sit at the OPEN-R offsets from the Y row (Cr at +w, Cb at +2w) with w known at
 // compile time, so one pointer with constant displacements reads all three. Returns false when
 // the run pool could not hold the row (its runs are then withdrawn, so rows stay whole).
+// The per-pixel loop must be inlined into its caller so the non-template entry point below holds
+// all of it (one function to profile; issue 5's stage map names functions).
+#if defined(__GNUC__)
+#define AIBO_VISION_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define AIBO_VISION_ALWAYS_INLINE inline
+#endif
+
 template <int kOpenRWidth, typename Cube>
-bool segment_encode_row(const std::uint8_t* y, const std::uint8_t* cb, const std::uint8_t* cr,
-                        std::int32_t width, const Cube& cube, std::uint8_t* o, std::int32_t row,
-                        LabelMask mask, bool encode, RunList& out) {
+AIBO_VISION_ALWAYS_INLINE bool segment_encode_row(const std::uint8_t* y, const std::uint8_t* cb,
+                                                  const std::uint8_t* cr, std::int32_t width,
+                                                  const Cube& cube, std::uint8_t* o,
+                                                  std::int32_t row, LabelMask mask, bool encode,
+                                                  RunList& out) {
   auto label_at = [&](std::int32_t x) {
     if constexpr (kOpenRWidth > 0) {
       return label_index(cube.lookup(y[x], y[x + 2 * kOpenRWidth], y[x + kOpenRWidth]));
@@ -120,11 +130,10 @@ bool segment_encode_row(const std::uint8_t* y, const std::uint8_t* cb, const std
   return true;
 }
 
-}  // namespace run_detail
-
 template <typename Cube>
-void segment_and_encode(const YCbCrFrame& f, const Cube& cube, LabelMask mask, LabelImage& img,
-                        RunList& out) {
+AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, const Cube& cube,
+                                                       LabelMask mask, LabelImage& img,
+                                                       RunList& out) {
   img.width = static_cast<std::int16_t>(f.width);
   img.height = static_cast<std::int16_t>(f.height);
   run_detail::begin(out, f.height);
@@ -158,6 +167,18 @@ void segment_and_encode(const YCbCrFrame& f, const Cube& cube, LabelMask mask, L
   }
   run_detail::finish(out, done);
 }
+
+}  // namespace run_detail
+
+template <typename Cube>
+void segment_and_encode(const YCbCrFrame& f, const Cube& cube, LabelMask mask, LabelImage& img,
+                        RunList& out) {
+  run_detail::segment_and_encode_impl(f, cube, mask, img, out);
+}
+
+// The default cube's pass, compiled once in run_length.cpp (what process_frame() calls).
+void segment_and_encode(const YCbCrFrame& f, const DefaultCube& cube, LabelMask mask,
+                        LabelImage& img, RunList& out);
 
 }  // namespace aibo::vision
 
