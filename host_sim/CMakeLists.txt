@@ -56,4 +56,11 @@ if(AIBO_BUILD_SIM_TOOLS)
   target_link_libraries(aibo-sim PRIVATE aibo_sim_io aibo_sim_firmware aibo_sim_core aibo_hal_sim
                         aibo_fw_runtime aibo_common_flags)
   target_compile_options(aibo-sim PRIVATE ${AIBO_WARNINGS})
+  # aibo-sim eval / demo (docs/evaluation.md): the vision pipeline against the ground truth.
+  add_library(aibo_sim_eval STATIC tools/eval_metrics.cpp tools/eval_core.cpp tools/eval_cli.cpp
+              tools/demo_main.cpp)
+  target_link_libraries(aibo_sim_eval PUBLIC aibo_sim_io aibo_sim_core aibo_fw_vision
+                        aibo_vision_host PRIVATE aibo_common_flags)
+  target_compile_options(aibo_sim_eval PRIVATE ${AIBO_WARNINGS})
+  target_link_libraries(aibo-sim PRIVATE aibo_sim_eval)
 endif()

@@ -20,6 +20,7 @@
 #include "host_sim/renderer.h"
 #include "host_sim/simulator.h"
 #include "host_sim/world_file.h"
+#include "eval_cli.h"
 #include "image_io.h"
 #include "run_closed_loop.h"
 
@@ -297,10 +298,12 @@ int main(int argc, char** argv) {
   sheet->add_option("--out", sheet_out, "PNG to write")->capture_default_str();
   sheet->add_option("--scenario-dir", sheet_dir, "folder of the shipped scenarios")->capture_default_str();
 
+  const aibo::eval::EvalCommands eval_cmds = aibo::eval::add_eval_commands(app, default_scenario_dir());
+
   if (argc > 1 && argv[1][0] != '-') {
     const std::string first = argv[1];
     if (first != "render" && first != "run" && first != "world" && first != "convert" &&
-        first != "contact-sheet") {
+        first != "contact-sheet" && first != "eval" && first != "demo") {
       return fail("unknown command '" + first + "' (render, run, world, convert, contact-sheet; try --help)");
     }
   }
@@ -321,5 +324,6 @@ int main(int argc, char** argv) {
   if (check->parsed()) return cmd_world_check(check_file);
   if (convert->parsed()) return cmd_convert(conv_in, conv_format, conv_out);
   if (sheet->parsed()) return cmd_contact_sheet(sheet_dir, sheet_out);
+  if (eval_cmds.parsed()) return eval_cmds.run();
   return fail("no command (try --help)");
 }

@@ -23,4 +23,9 @@ if(AIBO_BUILD_SIM_TOOLS)
       AIBO_SIM_EXE="$<TARGET_FILE:aibo-sim>" AIBO_SIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp_loop")
     add_dependencies(test_host_sim_closed_loop_cli aibo-sim)
   endif()
+  # aibo-sim eval / demo: scoring rules, a tiny evaluation, the demo's files (docs/evaluation.md).
+  aibo_test(test_host_sim_eval SOURCES test_eval.cpp LIBS aibo_sim_eval)
+  target_compile_definitions(test_host_sim_eval PRIVATE
+    AIBO_SIM_EXE="$<TARGET_FILE:aibo-sim>" AIBO_SIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp_eval")
+  add_dependencies(test_host_sim_eval aibo-sim)
 endif()
