@@ -25,8 +25,10 @@ endif()
 add_library(aibo_common_flags INTERFACE)
 target_compile_definitions(aibo_common_flags INTERFACE ${AIBO_TARGET_DEFINE}=1)
 if(AIBO_SANITIZE)
+  # No vptr check: firmware classes are built without RTTI, so host code calling them would need
+  # typeinfo that does not exist.
   target_compile_options(aibo_common_flags INTERFACE -fsanitize=address,undefined
-                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                         -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(aibo_common_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(CMAKE_CROSSCOMPILING)
