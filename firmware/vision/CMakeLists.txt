@@ -6,6 +6,7 @@ aibo_firmware_library(aibo_fw_vision
     src/lab_colour.cpp
     src/cube_training.cpp
     src/cube_io.cpp
+    src/cube_store.cpp
     src/tmap_io.cpp
     src/frame_view.cpp
     src/run_length.cpp

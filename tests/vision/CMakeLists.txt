@@ -17,3 +17,8 @@ if(NOT CMAKE_CROSSCOMPILING)
   target_link_libraries(test_vision_lines PRIVATE Eigen3::Eigen)
 endif()
 aibo_test(test_vision_frame SOURCES test_vision_frame.cpp LIBS ${vision_libs})
+aibo_test(test_vision_cube_store SOURCES test_cube_store.cpp LIBS ${vision_libs} aibo_hal_sim)
+if(TARGET aibo_openr_shim)  # the ERS-7 memory-stick backend over the shim's simulated stick
+  target_link_libraries(test_vision_cube_store PRIVATE aibo_hal_ers7 aibo_openr_shim)
+  target_compile_definitions(test_vision_cube_store PRIVATE AIBO_CUBE_STORE_HAVE_MS=1)
+endif()
