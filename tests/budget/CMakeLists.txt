@@ -57,6 +57,16 @@ target_link_libraries(budget_vision_workload PRIVATE aibo_budget_vision_setup ai
 target_compile_options(budget_vision_workload PRIVATE -O2 -Wall -Wextra
                        $<$<BOOL:${AIBO_WERROR}>:-Werror>)
 
+# The firmware pipeline on recorded simulator frames: host_sim renders the sequence and trains
+# the cube before the first frame marker (not counted), then process_frame() frame by frame.
+if(TARGET aibo_sim_firmware)
+  add_executable(budget_sim_workload workload/sim_workload.cpp workload/budget_markers.cpp)
+  target_link_libraries(budget_sim_workload PRIVATE aibo_sim_firmware aibo_sim_core aibo_fw_vision
+                        aibo_common_flags)
+  target_compile_options(budget_sim_workload PRIVATE -O2 -Wall -Wextra
+                         $<$<BOOL:${AIBO_WERROR}>:-Werror>)
+endif()
+
 if(CMAKE_CROSSCOMPILING AND BUILD_TESTING)
   add_test(NAME budget_ref_firmware_gate
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
@@ -129,7 +139,8 @@ set_tests_properties(budget_ref_run PROPERTIES DEPENDS test_budget_models)
 # ---- The firmware pipeline (firmware/vision): process_frame() on the same frames ----
 set(vision_dir ${PROJECT_BINARY_DIR}/budget/vision)
 set(vision_common_args -DOUT=${vision_dir} -DTOOL=${tool}
-    "-DTITLE=Budget report: firmware vision pipeline, process_frame() (ERS-7 build)")
+    "-DTITLE=Budget report: firmware vision pipeline, process_frame() (ERS-7 build)"
+    "-DSUMS=segmentation_runs + regions=segmentation_runs+regions")
 set(vision_run_args ${vision_common_args} -DMODE=run
     "-DQEMU=${AIBO_QEMU_MIPSEL} -L /usr/mipsel-linux-gnu"
     -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_vision_workload>
@@ -139,8 +150,11 @@ set(vision_run_args ${vision_common_args} -DMODE=run
 # The gates of issue 5 on the real pipeline (worst frame, high estimate): segmentation + runs +
 # regions within 1.5 ms, the whole baseline pipeline within 3 ms, no frame over 10 ms. Every
 # stage must have run on all five frames (a missing stage fails the gate).
-set(gate_seg_runs_regions "--gate|seg_runs_regions=segmentation+runs+regions:1.5")
-set(gate_baseline "--gate|baseline=segmentation+runs+regions+pose+objects+lines:3")
+# Segmentation and run detection are one fused pass in firmware/vision (one stage,
+# "segmentation_runs": tools/budget/stages.rules), so the first gate is that stage plus regions.
+set(gate_seg_runs_regions "--gate|seg_runs_regions=segmentation_runs+regions:1.5")
+set(gate_baseline "--gate|baseline=segmentation_runs+regions+pose+objects+lines:3")
+set(vision_sums "segmentation_runs + regions=segmentation_runs+regions")
 set(gate_frame_cap "--gate|frame_cap=*:10")
 set(vision_gate_args "${gate_seg_runs_regions}|${gate_baseline}|${gate_frame_cap}|--min-frames|5")
 
@@ -166,6 +180,12 @@ set_tests_properties(budget_vision_gate_seg_runs_regions_KNOWN_FAIL
 add_test(NAME budget_vision_gate_rejects_overrun
   COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-overrun
           "-DREPORT_ARGS=--gate|impossible=*:0.05" -P ${run_script})
+# Every firmware/vision function has a stage or inherits one: none may fall to "other".
+add_test(NAME budget_vision_stage_map_complete
+  COMMAND ${CMAKE_COMMAND} -DMAP=${vision_dir}/stage-map.txt -DPREFIXES=aibo::vision::
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckStageMap.cmake)
+set_tests_properties(budget_vision_stage_map_complete PROPERTIES
+                     FIXTURES_REQUIRED budget_vision_counts LABELS "${AIBO_TARGET};budget")
 set_tests_properties(budget_vision_run PROPERTIES FIXTURES_SETUP budget_vision_counts
                      LABELS "${AIBO_TARGET};budget" DEPENDS test_budget_models)
 set_tests_properties(budget_vision_gate_frame_cap PROPERTIES FIXTURES_REQUIRED budget_vision_counts
@@ -173,8 +193,64 @@ set_tests_properties(budget_vision_gate_frame_cap PROPERTIES FIXTURES_REQUIRED b
 set_tests_properties(budget_vision_gate_rejects_overrun PROPERTIES WILL_FAIL TRUE
                      FIXTURES_REQUIRED budget_vision_counts LABELS "${AIBO_TARGET};budget")
 
-# `cmake --build build/ers7 --target budget_report`: both runs, reports in build/ers7/budget/ref
-# and build/ers7/budget/vision.
+# ---- The firmware pipeline on recorded simulator frames (issue 5: standing, walking, lab and
+# corridor scenarios). One report per sequence in build/ers7/budget/sim-<sequence>/. The world
+# loading, cube training and rendering run first under plain qemu (--record, not measured), the
+# plugin measures the replay of the recording (workload/sim_workload.cpp): ~4x less qemu time.
+# Same gates as the real frames: no frame over 10 ms is a real gate, the 1.5 ms and 3 ms gates
+# are registered as known failures while the pipeline does not meet them.
+set(sim_sequences "lab-standing:lab:standing" "lab-walking:lab:walking"
+    "corridor-plain-walking:corridor-plain:walking")
+set(sim_report_cmds "")
+set(sim_dep "")
+if(TARGET budget_sim_workload)
+  set(sim_dep budget_sim_workload)
+  foreach(seq IN LISTS sim_sequences)
+    string(REPLACE ":" ";" parts "${seq}")
+    list(GET parts 0 name)
+    list(GET parts 1 scenario)
+    list(GET parts 2 motion)
+    set(dir ${PROJECT_BINARY_DIR}/budget/sim-${name})
+    set(sim_common -DOUT=${dir} -DTOOL=${tool}
+        "-DTITLE=Budget report: process_frame() on simulator frames, ${scenario} ${motion} (ERS-7 build)"
+        "-DSUMS=${vision_sums}")
+    set(sim_run ${sim_common} -DMODE=run "-DQEMU=${AIBO_QEMU_MIPSEL} -L /usr/mipsel-linux-gnu"
+        -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_sim_workload>
+        -DRULES=${PROJECT_SOURCE_DIR}/tools/budget/stages.rules
+        "-DWORKLOAD_ARGS=--scenario|${scenario}|--motion|${motion}|--frames|5" -DRECORD=ON
+        -DSIZE=${AIBO_SIZE_TOOL} "-DSIZE_FILES=${size_files}")
+    add_test(NAME budget_sim_${name}_run COMMAND ${CMAKE_COMMAND} ${sim_run} -P ${run_script})
+    add_test(NAME budget_sim_${name}_gate_frame_cap
+      COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DSUFFIX=-frame-cap
+              "-DREPORT_ARGS=${gate_frame_cap}|--min-frames|5" -P ${run_script})
+    add_test(NAME budget_sim_${name}_gate_seg_runs_regions_KNOWN_FAIL
+      COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DSUFFIX=-seg-runs-regions
+              "-DREPORT_ARGS=${gate_seg_runs_regions}|--min-frames|5" -P ${run_script})
+    add_test(NAME budget_sim_${name}_gate_baseline_KNOWN_FAIL
+      COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DSUFFIX=-baseline
+              "-DREPORT_ARGS=${gate_baseline}|--min-frames|5" -P ${run_script})
+    add_test(NAME budget_sim_${name}_stage_map_complete
+      COMMAND ${CMAKE_COMMAND} -DMAP=${dir}/stage-map.txt -DPREFIXES=aibo::vision::
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckStageMap.cmake)
+    set_tests_properties(budget_sim_${name}_stage_map_complete PROPERTIES
+                         FIXTURES_REQUIRED budget_sim_${name}_counts LABELS "${AIBO_TARGET};budget")
+    set_tests_properties(budget_sim_${name}_run PROPERTIES FIXTURES_SETUP budget_sim_${name}_counts
+                         LABELS "${AIBO_TARGET};budget" DEPENDS test_budget_models)
+    set_tests_properties(budget_sim_${name}_gate_frame_cap PROPERTIES
+                         FIXTURES_REQUIRED budget_sim_${name}_counts LABELS "${AIBO_TARGET};budget")
+    set_tests_properties(budget_sim_${name}_gate_seg_runs_regions_KNOWN_FAIL
+                         budget_sim_${name}_gate_baseline_KNOWN_FAIL PROPERTIES WILL_FAIL TRUE
+                         FIXTURES_REQUIRED budget_sim_${name}_counts
+                         LABELS "${AIBO_TARGET};budget;budget-known-fail")
+    list(APPEND sim_report_cmds
+         COMMAND ${CMAKE_COMMAND} ${sim_run} -P ${run_script}
+         COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DALLOW_GATE_FAIL=ON
+                 "-DREPORT_ARGS=${vision_gate_args}" -P ${run_script})
+  endforeach()
+endif()
+
+# `cmake --build build/ers7 --target budget_report`: every run, reports in build/ers7/budget/ref,
+# build/ers7/budget/vision and build/ers7/budget/sim-*.
 add_custom_target(budget_report
   COMMAND ${CMAKE_COMMAND} ${run_args} -P ${run_script}
   COMMAND ${CMAKE_COMMAND} ${common_args} -DMODE=gates "-DREPORT_ARGS=${gate_args}"
@@ -182,9 +258,10 @@ add_custom_target(budget_report
   COMMAND ${CMAKE_COMMAND} ${vision_run_args} -P ${run_script}
   COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DALLOW_GATE_FAIL=ON
           "-DREPORT_ARGS=${vision_gate_args}" -P ${run_script}
+  ${sim_report_cmds}
   DEPENDS budget_ref_workload budget_vision_workload aibo_qemu_plugin aibo_budget_tool
-          aibo_budget_cmvision_ref
-  COMMENT "Budget reports in ${budget_dir} and ${vision_dir}"
+          aibo_budget_cmvision_ref ${sim_dep}
+  COMMENT "Budget reports in ${budget_dir}, ${vision_dir} and ${PROJECT_BINARY_DIR}/budget/sim-*"
   VERBATIM)
 
 # The gates bite: the same counts against a limit no real kernel meets must fail.

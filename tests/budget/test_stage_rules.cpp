@@ -59,4 +59,49 @@ TEST(StageRules, MapIsSortedDisjointAndResolvesAliases) {
   EXPECT_NE(text.find("400140 400160 ref_segmentation"), std::string::npos) << text;
 }
 
+// nm -C prints template specialisations with their return type; rules name the bare function.
+TEST(StageRules, LeadingReturnTypeIsIgnored) {
+  EXPECT_EQ(strip_return_type("void aibo::vision::segment_and_encode<aibo::vision::Cube16Y64Byte>"
+                              "(aibo::vision::YCbCrFrame const&, aibo::vision::Cube16Y64Byte "
+                              "const&, unsigned short, aibo::vision::LabelImage&, "
+                              "aibo::vision::RunList&)"),
+            "aibo::vision::segment_and_encode<aibo::vision::Cube16Y64Byte>(aibo::vision::"
+            "YCbCrFrame const&, aibo::vision::Cube16Y64Byte const&, unsigned short, "
+            "aibo::vision::LabelImage&, aibo::vision::RunList&)");
+  // Several words, and spaces inside template arguments, belong to the return type.
+  EXPECT_EQ(strip_return_type("unsigned int aibo::f<std::pair<int, int> >(int, int)"),
+            "aibo::f<std::pair<int, int> >(int, int)");
+  EXPECT_EQ(strip_return_type("std::pair<int, int> aibo::g<3>()"), "aibo::g<3>()");
+  // Untouched: no return type, spaces only in the arguments, anonymous namespaces, operators.
+  EXPECT_EQ(strip_return_type("aibo::vision::process_frame(unsigned char const*, unsigned int)"),
+            "aibo::vision::process_frame(unsigned char const*, unsigned int)");
+  EXPECT_EQ(strip_return_type("(anonymous namespace)::helper(int)"),
+            "(anonymous namespace)::helper(int)");
+  EXPECT_EQ(strip_return_type("operator new(unsigned int)"), "operator new(unsigned int)");
+  EXPECT_EQ(strip_return_type("operator delete[](void*)"), "operator delete[](void*)");
+  EXPECT_EQ(strip_return_type("memcpy"), "memcpy");
+
+  const auto rules = parse_rules(
+      "aibo::vision::segment_and_encode*   segmentation_runs\n"
+      "aibo::vision::*                      -\n");
+  EXPECT_EQ(stage_of("void aibo::vision::segment_and_encode<aibo::vision::Cube16Y64Byte>("
+                     "aibo::vision::YCbCrFrame const&)",
+                     rules),
+            "segmentation_runs");
+  EXPECT_EQ(stage_of("aibo::vision::segment_and_encode(aibo::vision::YCbCrFrame const&)", rules),
+            "segmentation_runs");
+  EXPECT_EQ(stage_of("bool aibo::vision::run_detail::segment_encode_row<208, X>(int)", rules), "-");
+  EXPECT_EQ(stage_of("void other::segment_and_encode<int>(int)", rules), "other");
+
+  // And in the map: a templated stage function is no longer "other".
+  const char* nm =
+      "00400000 00000100 T void aibo::vision::segment_and_encode<aibo::vision::Cube16Y64Byte>("
+      "aibo::vision::YCbCrFrame const&)\n"
+      "00400100 00000010 T main\n";
+  const auto map = build_stage_map(parse_nm(nm), rules);
+  ASSERT_EQ(map.size(), 2u);
+  EXPECT_EQ(map[0].stage, "segmentation_runs");
+  EXPECT_EQ(map[1].stage, "other");
+}
+
 }  // namespace

@@ -10,6 +10,11 @@
 #   -DNM=<target nm> -DBINARY=<workload> -DRULES=<rules> -DPNGS=<a.png|b.png|...> -DTABLE=<tm>
 #   -DSYNTHETIC=<frames> -DSIZE=<target size> -DSIZE_FILES=<archives|...>; -DTITLE;
 #   -DCOL=<.col file> (passed to the workload as --col with the real table, when given);
+#   -DWORKLOAD_ARGS=<arg|arg|...>: the workload makes its own frames (the simulator workload):
+#   these arguments replace the frame/table ones, PNGS/TABLE/SYNTHETIC are not used, and the
+#   source is "simulator"; with -DRECORD=ON the workload first runs under qemu WITHOUT the plugin
+#   with these arguments and `--record <OUT>/recording.bin` (rendering, cube training), then the
+#   plugin measures `--replay <OUT>/recording.bin`; -DSUMS=<label=a+b|...>: extra rows of the per-stage table (every mode);
 #   -DREPORT_ARGS=<arg|arg|...> (gates), -DSUFFIX=<name suffix of the gate report files>;
 #   -DCALIBRATE=<stages:ms:tolerance %>; -DALLOW_GATE_FAIL=ON: a failing gate is reported (in the
 #   Markdown/JSON and on the console) without failing the step (the budget_report target).
@@ -37,6 +42,9 @@ if(MODE STREQUAL "run")
   message("${out}")
 
   string(REPLACE "|" ";" pngs "${PNGS}")
+  if(DEFINED WORKLOAD_ARGS)
+    set(pngs "")
+  endif()
   set(have_real ON)
   if(NOT pngs OR NOT EXISTS "${TABLE}")
     set(have_real OFF)
@@ -46,7 +54,19 @@ if(MODE STREQUAL "run")
       set(have_real OFF)
     endif()
   endforeach()
-  if(have_real)
+  string(REPLACE " " ";" qemu_cmd "${QEMU}")
+  if(DEFINED WORKLOAD_ARGS)
+    string(REPLACE "|" ";" workload_args "${WORKLOAD_ARGS}")
+    if(RECORD)
+      execute_process(COMMAND ${qemu_cmd} "${BINARY}" ${workload_args}
+        --record "${OUT}/recording.bin"
+        RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+      check_run("recording under qemu")
+      message("${out}")
+      set(workload_args --replay "${OUT}/recording.bin")
+    endif()
+    file(WRITE "${OUT}/source.txt" "simulator\n")
+  elseif(have_real)
     execute_process(COMMAND "${TOOL}" png2yuv --out "${OUT}/frames.raw" ${pngs}
       RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
     check_run("png2yuv")
@@ -64,7 +84,6 @@ if(MODE STREQUAL "run")
     message("budget: real frames absent, using ${SYNTHETIC} synthetic frames")
   endif()
 
-  string(REPLACE " " ";" qemu_cmd "${QEMU}")
   execute_process(COMMAND ${qemu_cmd} -plugin "${PLUGIN},map=${OUT}/stage-map.txt,out=${counts},funcs=${funcs}"
     "${BINARY}" ${workload_args}
     OUTPUT_FILE "${stats}" RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -86,6 +105,12 @@ if(EXISTS "${size_md}")
 endif()
 if(EXISTS "${funcs}")
   list(APPEND report_args --funcs "${funcs}" --map "${OUT}/stage-map.txt")
+endif()
+if(SUMS)
+  string(REPLACE "|" ";" sums "${SUMS}")
+  foreach(sm IN LISTS sums)
+    list(APPEND report_args --sum "${sm}")
+  endforeach()
 endif()
 file(READ "${OUT}/source.txt" source)
 string(STRIP "${source}" source)

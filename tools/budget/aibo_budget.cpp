@@ -9,8 +9,10 @@
 //                      [--gate <name>=<stage>[+<stage>...]:<ms>]...
 //                      [--calibrate <stage>[+<stage>...]:<measured ms>:<tolerance %>]
 //                      [--min-frames <n>] [--funcs <plugin funcs file> --map <stage map>]
+//                      [--sum <label>=<stage>[+<stage>...]]...
 //       Per-stage counts and low/central/high estimates (cost_model.h) per frame and in the
-//       mean, the frame total against 33.3 ms, static memory; gates on the per-frame HIGH
+//       mean (stages that executed nothing are left out; --sum adds a row for a group of
+//       stages), the frame total against 33.3 ms, static memory; gates on the per-frame HIGH
 //       estimate (the worst frame must pass). `*` as a stage list means every budget stage.
 //       With --funcs/--map, also the costliest functions per budget stage (where the
 //       instructions and misses go). Exit status 1 when a gate or the calibration fails, 2 on
@@ -299,6 +301,7 @@ int cmd_report(const std::vector<std::string>& args) {
   std::string counts_path, stats_path, size_path, md_path, json_path, title = "Budget report";
   std::vector<Gate> gates;
   std::string calibrate, funcs_path, map_path;
+  std::vector<std::pair<std::string, std::vector<std::string>>> sums;  // --sum rows
   int min_frames = 1;
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     const std::string& a = args[i];
@@ -313,7 +316,11 @@ int cmd_report(const std::vector<std::string>& args) {
     else if (a == "--min-frames") min_frames = std::atoi(v.c_str());
     else if (a == "--funcs") funcs_path = v;
     else if (a == "--map") map_path = v;
-    else if (a == "--gate") {
+    else if (a == "--sum") {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq + 1 >= v.size()) return usage();
+      sums.emplace_back(v.substr(0, eq), split(v.substr(eq + 1), '+'));
+    } else if (a == "--gate") {
       const auto eq = v.find('=');
       const auto colon = v.rfind(':');
       if (eq == std::string::npos || colon == std::string::npos || colon < eq) return usage();
@@ -362,6 +369,18 @@ int cmd_report(const std::vector<std::string>& args) {
     }
     return c;
   };
+  // A stage of the map that executed nothing in any measured frame (e.g. encode_runs, linked
+  // but not called by the fused pipeline) is left out of the tables; gates still see it (and
+  // fail on an empty stage).
+  {
+    std::vector<std::string> ran;
+    for (const auto& st : stages) {
+      std::uint64_t n = 0;
+      for (int f : frames) n += frame_stage(f, st).insns;
+      if (n > 0) ran.push_back(st);
+    }
+    stages = ran;
+  }
   auto frame_sum = [&](int frame, const std::vector<std::string>& list) {
     Counts c;
     for (const auto& s : (list.empty() ? stages : list)) c += frame_stage(frame, s);
@@ -418,6 +437,7 @@ int cmd_report(const std::vector<std::string>& args) {
        << (last_json ? "\n" : ",\n");
   };
   for (const auto& s : stages) row(s, {s}, false);
+  for (const auto& [label, list] : sums) row("**" + label + "**", list, false);
   row("**total**", {}, true);
   js << "  ],\n";
 

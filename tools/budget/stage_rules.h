@@ -5,7 +5,8 @@
 // Only text symbols (t, T, w, W) count. A symbol without a size extends to the next symbol.
 //
 // Input 2, the rules (tools/budget/stages.rules): one rule a line, `<glob> <stage>`; the glob is
-// everything before the last word and matches the demangled name (fnmatch, `*` and `?`). The first
+// everything before the last word and matches the demangled name (fnmatch, `*` and `?`), with or
+// without a leading return type (template specialisations carry one). The first
 // matching rule wins; a function matching none is in stage "other". Stage "-" means inherit (the
 // caller's stage: libc, libgcc, shared utilities); "@frame" and "@dma" are the harness markers the
 // plugin understands (tools/qemu_plugin/budget_plugin.c).
@@ -98,9 +99,39 @@ inline std::vector<Symbol> parse_nm(const std::string& text) {
   return syms;
 }
 
+// The demangled name without a leading return type. nm -C prints function template
+// specialisations with their return type ("void aibo::vision::f<int>(int)"), other functions
+// without one, so rules are written for the bare qualified name and matched against both. The
+// return type is everything up to the last space outside (), <> and [] before the first top-level
+// '(' (the argument list); "operator new(...)"-style names keep their space.
+inline std::string strip_return_type(const std::string& name) {
+  int depth = 0;
+  std::size_t space = std::string::npos;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (c == '(' || c == '<' || c == '[') {
+      if (c == '(' && depth == 0 && i > 0) break;  // the argument list
+      ++depth;
+    } else if ((c == ')' || c == '>' || c == ']') && depth > 0) {
+      --depth;
+    } else if (c == ' ' && depth == 0) {
+      space = i;
+    }
+  }
+  if (space == std::string::npos) return name;
+  const std::string head = name.substr(0, space);
+  const std::string op = "operator";
+  if (head.size() >= op.size() && head.compare(head.size() - op.size(), op.size(), op) == 0) {
+    return name;  // "operator new", "operator delete[]", conversion operators
+  }
+  return name.substr(space + 1);
+}
+
 inline std::string stage_of(const std::string& name, const std::vector<Rule>& rules) {
+  const std::string bare = strip_return_type(name);
   for (const auto& r : rules) {
     if (fnmatch(r.glob.c_str(), name.c_str(), 0) == 0) return r.stage;
+    if (bare != name && fnmatch(r.glob.c_str(), bare.c_str(), 0) == 0) return r.stage;
   }
   return "other";
 }
