@@ -183,6 +183,43 @@ TEST(Lines, RolledCameraScansAlongTheRoll) {
   EXPECT_LT(angle_diff(std::atan2(out->lines[0].dir_y_q14, out->lines[0].dir_x_q14), 0), 0.02);
 }
 
+TEST(Lines, WideGreenWhiteGreenRunIsTheBorderAndBlurredLinesCount) {
+  // Camera pitched down 10 degrees: row 90 is about a metre away, a pixel there covers about
+  // 25 mm of floor, so a 12 px band is some 300 mm deep on the floor: no 25 mm painted line (the
+  // base of a wall with carpet seen beyond it), while a 2 px band is.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto out = std::make_unique<LineResult>();
+  auto wall = field_image(0);
+  for (int y = 84; y < 96; ++y)
+    for (int x = 0; x < 208; ++x) wall->px[y][x] = label_index(Label::kWhite);
+  ASSERT_EQ(detect_lines(*wall, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);
+  for (int i = 0; i < out->line_count; ++i) EXPECT_EQ(out->lines[i].type, LineType::kBorder);
+  // A thin line, one row white and one row blur-mixed (unknown): a field line.
+  auto thin = field_image(0);
+  for (int x = 0; x < 208; ++x) {
+    thin->px[90][x] = label_index(Label::kUnknown);
+    thin->px[91][x] = label_index(Label::kWhite);
+  }
+  ASSERT_EQ(detect_lines(*thin, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);
+  EXPECT_EQ(out->lines[0].type, LineType::kFieldLine);
+  EXPECT_NEAR(out->lines[0].mean_y_q4 / 16.0, 90.5, 1.0);
+  // Unknown alone is no line unless min_line_white_px allows it.
+  for (int x = 0; x < 208; ++x) thin->px[91][x] = label_index(Label::kUnknown);
+  ASSERT_EQ(detect_lines(*thin, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_EQ(out->line_count, 0);
+  LineParams any;
+  any.min_line_white_px = 0;
+  ASSERT_EQ(detect_lines(*thin, cam, hz, any, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);
+  EXPECT_EQ(out->lines[0].type, LineType::kFieldLine);
+  LineParams bad;
+  bad.line_width_mm = 0;
+  EXPECT_EQ(detect_lines(*thin, cam, hz, bad, *out), LineStatus::kBadParams);
+}
+
 TEST(Lines, BadParamsAndNoiseAreHandled) {
   const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
   const Horizon hz = compute_horizon(cam, 208);

@@ -9,6 +9,7 @@ namespace {
 
 constexpr std::uint8_t kGreen = label_index(Label::kGreen);
 constexpr std::uint8_t kWhite = label_index(Label::kWhite);
+constexpr std::uint8_t kUnknown = label_index(Label::kUnknown);
 
 struct Chain {
   std::int16_t first, last, prev;  // edge indices (prev: the one before last, or -1)
@@ -22,6 +23,37 @@ struct Chains {
   Chain c[kMaxChains];
   int n;
 };
+
+// Whether a green-white-green run from pixel (x0, y0) to (x1, y1) is as narrow on the floor as a
+// painted line: both ends project to the floor and lie at most twice the line width apart, plus
+// one pixel's floor footprint at each end (the optics blur widens a line by about a pixel each
+// side). (bx, by) is the pixel below the run, whose distance to (x0, y0) is that footprint. A
+// wall's face does not project onto the floor at its true position: its top lands far behind its
+// base (or above the horizon), so the run reads many line widths wide.
+bool run_has_line_width(const CameraFrame& cam, std::int32_t x0, std::int32_t y0,
+                        std::int32_t x1, std::int32_t y1, std::int32_t bx, std::int32_t by,
+                        const LineParams& p) {
+  std::int32_t ax_mm, ay_mm, ex_mm, ey_mm, fx_mm, fy_mm;
+  if (!pixel_to_ground(cam, x0 * 16 + 8, y0 * 16 + 8, p.max_ground_range_mm, &ax_mm, &ay_mm) ||
+      !pixel_to_ground(cam, x1 * 16 + 8, y1 * 16 + 8, p.max_ground_range_mm, &ex_mm, &ey_mm) ||
+      !pixel_to_ground(cam, bx * 16 + 8, by * 16 + 8, p.max_ground_range_mm, &fx_mm, &fy_mm))
+    return false;
+  const std::int64_t dx = static_cast<std::int64_t>(ex_mm) - ax_mm;
+  const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
+  const std::int64_t bdx = static_cast<std::int64_t>(fx_mm) - ax_mm;
+  const std::int64_t bdy = static_cast<std::int64_t>(fy_mm) - ay_mm;
+  // Beyond 2^30 mm (only with an absurd max_ground_range_mm) the squares could overflow: such a
+  // run is no painted line anyway.
+  constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 30;
+  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim || bdx > kLim || bdx < -kLim ||
+      bdy > kLim || bdy < -kLim)
+    return false;
+  const std::int64_t run_mm =
+      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy)));
+  const std::int64_t px_mm =
+      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bdx * bdx + bdy * bdy)));
+  return run_mm <= 2 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_mm;
+}
 
 }  // namespace
 
@@ -89,7 +121,7 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
   out.lines_truncated = false;
   if (p.scan_spacing_px < kMinScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
       p.min_border_white_px < 1 || p.min_line_points < 2 || p.max_scan_gap < 1 ||
-      p.min_line_points > kMaxEdgePoints)
+      p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.min_line_white_px < 0)
     return LineStatus::kBadParams;
   const std::int32_t w = img.width, h = img.height;
   // Scan direction: up in the world (perpendicular to the horizon); offsets along the horizon.
@@ -115,6 +147,8 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
       const std::int32_t x = static_cast<std::int32_t>(fx >> 14),
                          y = static_cast<std::int32_t>(fy >> 14);
       if (x >= w || y >= h || (x == prev_x && y == prev_y)) continue;
+      const std::int32_t prev_below_x = prev_x < 0 ? x : prev_x;
+      const std::int32_t prev_below_y = prev_y < 0 ? y : prev_y;
       prev_x = x;
       prev_y = y;
       const std::uint8_t l = img.px[y][x];
@@ -122,14 +156,17 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
         ++green;
         continue;
       }
-      if (l != kWhite || green < p.min_green_px) {
+      if ((l != kWhite && l != kUnknown) || green < p.min_green_px) {
         green = 0;
         continue;
       }
-      // Green -> white: measure the white run and what lies beyond it.
-      std::int32_t white = 0;
+      // Green -> white: measure the run of white (and of unknown: the optics blur mixes a thin
+      // line's pixels with the carpet, and those mixed pixels are no colour class) and what lies
+      // beyond it.
+      std::int32_t white = 0, run = 0;
       std::uint8_t beyond = 0xff;  // 0xff: the image ends
       std::int32_t lx = x, ly = y;
+      std::int32_t lx_last = x, ly_last = y;  // the last white pixel of the run
       for (std::int32_t t2 = t; t2 <= half; ++t2) {
         const std::int64_t gx =
             cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t2) * ux;
@@ -142,16 +179,23 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
         if (qx == lx && qy == ly && t2 != t) continue;
         lx = qx;
         ly = qy;
-        if (img.px[qy][qx] != kWhite) {
-          beyond = img.px[qy][qx];
+        const std::uint8_t q = img.px[qy][qx];
+        if (q != kWhite && q != kUnknown) {
+          beyond = q;
           break;
         }
-        ++white;
+        if (q == kWhite) ++white;
+        ++run;
+        lx_last = qx;
+        ly_last = qy;
       }
       LineType type;
-      if (beyond == kGreen && white <= p.max_line_width_px) {
+      if (beyond == kGreen && run <= p.max_line_width_px && white >= p.min_line_white_px &&
+          run_has_line_width(cam, x, y, lx_last, ly_last, prev_below_x, prev_below_y, p)) {
         type = LineType::kFieldLine;
-      } else if (beyond != kGreen && white >= p.min_border_white_px) {
+      } else if (white >= p.min_border_white_px) {
+        // White with no green beyond, or far wider on the floor than a painted line (the base of
+        // a wall seen with the floor behind or the carpet beyond its top): the border.
         type = LineType::kBorder;
       } else {
         green = 0;

@@ -2,9 +2,11 @@
 //
 // Scan lines 4 px apart (scan_spacing_px), perpendicular to the horizon so that they stay vertical
 // in the world when the camera rolls, are walked from the bottom of the image upwards. Each stops
-// at its first accepted edge: green then white then green again (within max_line_width_px) is a
-// field line; green then white with no green beyond (a white run of at least
-// min_border_white_px, then any other colour or the image end) is the border. Heuristic filters:
+// at its first accepted edge: green then white then green again is a field line when the white
+// run, projected onto the floor, is about as wide as a painted line (line_width_mm; a wall's face
+// projects many times wider), and otherwise the border; green then white with no green beyond
+// (a white run of at least min_border_white_px, then any other colour or the image end) is the
+// border. Heuristic filters:
 // at least min_green_px green before the white, and the edge point below the horizon (lines are on
 // the floor). Edge points of neighbouring scan lines are chained when they continue a straight
 // line within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
@@ -41,7 +43,13 @@ enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 struct LineParams {
   std::int32_t scan_spacing_px = 4;
   std::int32_t min_green_px = 2;
-  std::int32_t max_line_width_px = 16;
+  // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
+  std::int32_t max_line_width_px = 64;
+  // Painted line width: a green-white-green run is a field line only when its two ends project
+  // onto the floor at most 2 x line_width_mm + one pixel's footprint at each end apart.
+  std::int32_t line_width_mm = 25;
+  // White pixels a field line's run must hold; the rest may be unknown (blur-mixed) pixels.
+  std::int32_t min_line_white_px = 1;
   std::int32_t min_border_white_px = 4;
   std::int32_t join_tolerance_q4 = 3 * 16;
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
