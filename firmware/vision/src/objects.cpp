@@ -218,8 +218,13 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       VisionObject o = from_box(g.type, static_cast<std::uint16_t>(prob), ri, kNoRegion, r.x_min,
                                 r.y_min, r.x_max, r.y_max, r.centroid_x_q4, r.centroid_y_q4);
       std::int32_t x = 0, y = 0;
-      position_from_size(cam, o.centroid_x_q4, o.centroid_y_q4, p.goal_height_mm,
-                         static_cast<std::int32_t>(height_of(r) * 16u), &x, &y);
+      // A goal stands on the floor: when its base is in view (not cut by the image's bottom), the
+      // floor point under it is far more accurate than its height, which also takes in the
+      // inside and top faces seen from above.
+      if (r.y_max + 1 >= height ||
+          !pixel_to_ground(cam, r.centroid_x_q4, r.y_max * 16 + 8, 20000, &x, &y))
+        position_from_size(cam, o.centroid_x_q4, o.centroid_y_q4, p.goal_height_mm,
+                           static_cast<std::int32_t>(height_of(r) * 16u), &x, &y);
       place(cam, o, x, y);
       emit(o);
       break;
