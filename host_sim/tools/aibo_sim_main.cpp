@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
     const std::string first = argv[1];
     if (first != "render" && first != "run" && first != "world" && first != "convert" &&
         first != "contact-sheet" && first != "eval" && first != "demo") {
-      return fail("unknown command '" + first + "' (render, run, world, convert, contact-sheet; try --help)");
+      return fail("unknown command '" + first + "' (render, run, world, convert, contact-sheet, eval, demo; try --help)");
     }
   }
   try {
