@@ -3,6 +3,8 @@
 // inputs exit non-zero with exactly one line on stderr naming the reason.
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -12,45 +14,9 @@
 
 namespace {
 
-const std::string kExe = AIBO_SIM_EXE;
 const std::string kTmp = AIBO_SIM_TEST_TMP;
 
-struct Result {
-  int code = -1;
-  std::string err, out;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result run(const std::string& args) {
-  ::mkdir(kTmp.c_str(), 0755);
-  const std::string out = kTmp + "/stdout.txt", err = kTmp + "/stderr.txt";
-  const std::string cmd = kExe + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
-void expect_bad(const std::string& args, const std::string& reason) {
-  const Result r = run(args);
-  EXPECT_NE(r.code, 0) << args;
-  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find(reason), std::string::npos) << args << "\n" << r.err;
-}
+using namespace aibo::test::cli;  // NOLINT: run, expect_bad, slurp, line_count
 
 std::string digest_of(const std::string& out) {
   const auto p = out.find("command digest ");
@@ -82,7 +48,7 @@ TEST(ClosedLoopCli, OutWritesTruthAndEveryNthFrame) {
   ::mkdir(dir.c_str(), 0755);
   const Result r = run("run --time 0.2 --out " + dir + " --every 3");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(lines(slurp(dir + "/truth.jsonl")), 6);
+  EXPECT_EQ(line_count(slurp(dir + "/truth.jsonl")), 6);
   for (const char* f : {"/frame00000.png", "/frame00000_labels.png", "/frame00003.png"}) {
     EXPECT_FALSE(slurp(dir + f).empty()) << f;
   }

@@ -2,6 +2,8 @@
 // evaluation on a tiny configuration, the demo's files, and bad arguments.
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -223,34 +225,10 @@ TEST(EvalRun, TinyConfigurationHasSaneStructure) {
 
 // ---- the command line ----
 
-const std::string kExe = AIBO_SIM_EXE;
 const std::string kTmp = AIBO_SIM_TEST_TMP;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-Result run(const std::string& args) {
-  ::mkdir(kTmp.c_str(), 0755);
-  const std::string out = kTmp + "/eval_stdout.txt", err = kTmp + "/eval_stderr.txt";
-  const int status = std::system((kExe + " " + args + " >" + out + " 2>" + err).c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-int lines_of(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using namespace aibo::test::cli;  // NOLINT: run, slurp, line_count
+
 bool exists(const std::string& p) {
   struct stat st {};
   return stat(p.c_str(), &st) == 0 && st.st_size > 0;
@@ -281,7 +259,7 @@ TEST(EvalCli, BadArgumentsExitNonZeroWithOneLine) {
                            "demo --out /proc/nope/demo", "eval --bogus"}) {
     const Result r = run(args);
     EXPECT_NE(r.code, 0) << args;
-    EXPECT_EQ(lines_of(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << args << "\n" << r.err;
   }
 }
 
