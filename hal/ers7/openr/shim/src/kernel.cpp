@@ -154,40 +154,44 @@ OStatus register_object(OObject* object) {
   return oSUCCESS;
 }
 
-OStatus add_subject(const char* service, OSubject* subject, int index, void* self,
-                    ReadyEntry entry) {
-  if (subject == nullptr || service == nullptr) return oPARAMERROR;
+// Claims a free endpoint for a new, uniquely named service; the caller adds its subject or
+// observer. On failure nothing is claimed.
+static OStatus claim_endpoint(const char* service, int index, void* self, int* out) {
+  if (service == nullptr) return oPARAMERROR;
   if (find_endpoint(service) >= 0) return oFAIL;
   const int e = free_endpoint();
   if (e < 0) return oNO_MEMORY;
   Endpoint& p = g_kernel.endpoints[e];
   p = Endpoint{};
   if (!copy_name(service, p.service)) return oPARAMERROR;
-  p.subject = subject;
   p.index = index;
   p.self = self;
-  p.ready = entry;
   p.enabled = true;
   p.used = true;
+  *out = e;
+  return oSUCCESS;
+}
+
+OStatus add_subject(const char* service, OSubject* subject, int index, void* self,
+                    ReadyEntry entry) {
+  if (subject == nullptr) return oPARAMERROR;
+  int e = -1;
+  const OStatus st = claim_endpoint(service, index, self, &e);
+  if (st != oSUCCESS) return st;
+  g_kernel.endpoints[e].subject = subject;
+  g_kernel.endpoints[e].ready = entry;
   subject->endpoint = e;
   return oSUCCESS;
 }
 
 OStatus add_observer(const char* service, OObserver* observer, int index, void* self,
                      NotifyEntry entry) {
-  if (observer == nullptr || service == nullptr) return oPARAMERROR;
-  if (find_endpoint(service) >= 0) return oFAIL;
-  const int e = free_endpoint();
-  if (e < 0) return oNO_MEMORY;
-  Endpoint& p = g_kernel.endpoints[e];
-  p = Endpoint{};
-  if (!copy_name(service, p.service)) return oPARAMERROR;
-  p.observer = observer;
-  p.index = index;
-  p.self = self;
-  p.notify = entry;
-  p.enabled = true;
-  p.used = true;
+  if (observer == nullptr) return oPARAMERROR;
+  int e = -1;
+  const OStatus st = claim_endpoint(service, index, self, &e);
+  if (st != oSUCCESS) return st;
+  g_kernel.endpoints[e].observer = observer;
+  g_kernel.endpoints[e].notify = entry;
   observer->endpoint = e;
   return oSUCCESS;
 }
