@@ -34,7 +34,8 @@ if(OPENR_SDK_DIR)
   target_include_directories(aibo_hal_ers7 PUBLIC ers7/include include ${openr_gen}
                              ${OPENR_SDK_DIR}/OPEN_R/include)
   target_link_libraries(aibo_hal_ers7 PRIVATE aibo_firmware_flags
-                        PUBLIC aibo_hal aibo_hal_demo aibo_fw_runtime aibo_hal_ers7_fatal)
+                        PUBLIC aibo_hal aibo_hal_demo aibo_fw_runtime aibo_hal_ers7_fatal
+                               aibo_fw_behaviour)
 else()
   # The shim of the OPEN-R types and message flow the binding uses (ers7/openr/shim), itself
   # built under the firmware rules so the binding's archive passes the firmware gate.
@@ -43,9 +44,10 @@ else()
             ers7/openr/shim/src/memory_stick.cpp
     DEPENDS aibo_hal)
   target_include_directories(aibo_openr_shim PUBLIC ers7/openr/shim/include ers7/include)
+  # aibo_fw_behaviour: the default frame_consumer() (default_frame_consumer.cpp), the ball chaser.
   aibo_firmware_library(aibo_hal_ers7
     SOURCES ${ers7_sources} ers7/openr/shim/stub/aibo_vision_stub.cpp
-    DEPENDS aibo_hal aibo_hal_demo aibo_fw_runtime aibo_openr_shim)
+    DEPENDS aibo_hal aibo_hal_demo aibo_fw_runtime aibo_openr_shim aibo_fw_behaviour)
   target_include_directories(aibo_hal_ers7 PUBLIC ers7/include ers7/openr/shim/stub)
 endif()
 

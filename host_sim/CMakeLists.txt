@@ -23,13 +23,12 @@ target_compile_definitions(aibo_sim_core PUBLIC
 
 # The firmware link (docs/simulator.md, "Closed loop"): the simulator plays the robot's OPEN-R
 # system and drives the binding (hal/ers7) through the shim, for every target, so the closed-loop
-# golden runs on MIPS too. The ball chaser behind the binding is firmware (gated on MIPS).
+# golden runs on MIPS too. The ball chaser behind the binding is firmware (firmware/behaviour,
+# aibo_fw_behaviour, gated on MIPS); this link only hosts it.
 if(TARGET aibo_openr_shim)
-  aibo_firmware_library(aibo_fw_ball_chaser SOURCES src/firmware_ball_chaser.cpp
-                        DEPENDS aibo_hal aibo_fw_vision)
   add_library(aibo_sim_firmware STATIC src/firmware_link.cpp src/firmware_cube.cpp)
   target_link_libraries(aibo_sim_firmware
-    PUBLIC aibo_sim_core aibo_fw_ball_chaser aibo_fw_vision aibo_hal_ers7 aibo_openr_shim
+    PUBLIC aibo_sim_core aibo_fw_behaviour aibo_fw_vision aibo_hal_ers7 aibo_openr_shim
            aibo_hal_demo
     PRIVATE aibo_common_flags)
   target_compile_options(aibo_sim_firmware PRIVATE ${AIBO_WARNINGS})

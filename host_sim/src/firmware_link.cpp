@@ -10,13 +10,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "firmware/behaviour/ball_chaser.h"
 #include "hal/demo/brightness_seeker.h"
 #include "hal/ers7/aibo_vision.h"
 #include "hal/ers7/openr_decode.h"
 #include "hal/motion.h"
 #include "hal/openr_image_layout.h"
 #include "host_sim/det_math.h"
-#include "host_sim/firmware_ball_chaser.h"
 #include "openr_shim/kernel.h"
 #include "openr_shim/virtual_robot_comm.h"
 
@@ -83,7 +83,7 @@ struct FirmwareLink::Impl {
   std::string error;
   bool ok = false;
 
-  std::unique_ptr<firmware::BallChaser> chaser;
+  std::unique_ptr<behaviour::BallChaser> chaser;
   std::unique_ptr<hal::demo::BrightnessSeeker> seeker;
   hal::FrameConsumer* consumer = nullptr;
 
@@ -127,7 +127,7 @@ bool FirmwareLink::Impl::boot() {
       error = "the ball consumer needs a colour cube";
       return false;
     }
-    chaser = std::make_unique<firmware::BallChaser>(opt.cube);
+    chaser = std::make_unique<behaviour::BallChaser>(opt.cube);
     consumer = chaser.get();
   } else {
     seeker = std::make_unique<hal::demo::BrightnessSeeker>();
@@ -406,7 +406,7 @@ LinkStats FirmwareLink::stats() const {
 const std::vector<AppliedCommand>& FirmwareLink::commands() const { return impl_->log; }
 std::uint64_t FirmwareLink::command_digest() const { return impl_->digest; }
 const MotionRequest& FirmwareLink::request() const { return impl_->request; }
-const firmware::BallChaser* FirmwareLink::ball_chaser() const { return impl_->chaser.get(); }
+const behaviour::BallChaser* FirmwareLink::ball_chaser() const { return impl_->chaser.get(); }
 const hal::demo::BrightnessSeeker* FirmwareLink::brightness_seeker() const {
   return impl_->seeker.get();
 }

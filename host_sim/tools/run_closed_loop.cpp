@@ -8,7 +8,7 @@
 
 #include "hal/openr_image_layout.h"
 #include "host_sim/det_math.h"
-#include "host_sim/firmware_ball_chaser.h"
+#include "firmware/behaviour/ball_chaser.h"
 #include "host_sim/firmware_cube.h"
 #include "host_sim/firmware_link.h"
 #include "host_sim/simulator.h"
@@ -25,12 +25,12 @@ int fail(const std::string& why) {
 
 bool file_exists(const std::string& path) { return static_cast<bool>(std::ifstream(path)); }
 
-const char* phase_name(firmware::ChasePhase p) {
+const char* phase_name(behaviour::ChasePhase p) {
   switch (p) {
-    case firmware::ChasePhase::kSearchHead: return "searching (head sweep)";
-    case firmware::ChasePhase::kSearchTurn: return "searching (turning)";
-    case firmware::ChasePhase::kTrack: return "tracking";
-    case firmware::ChasePhase::kAtBall: return "at the ball";
+    case behaviour::ChasePhase::kSearchHead: return "searching (head sweep)";
+    case behaviour::ChasePhase::kSearchTurn: return "searching (turning)";
+    case behaviour::ChasePhase::kTrack: return "tracking";
+    case behaviour::ChasePhase::kAtBall: return "at the ball";
   }
   return "?";
 }
@@ -227,7 +227,7 @@ int run_command(const RunOptions& o) {
   std::printf("binding: %u images processed (%u rejected), %u sensor frames; applied %u head commands (%u frames, %u clamped), %u walk requests\n",
               s.binding_images, s.binding_images_rejected, s.binding_sensor_frames, s.head_vectors,
               s.head_frames_applied, s.head_frames_clamped, s.walk_requests);
-  if (const firmware::BallChaser* fw = link.ball_chaser()) {
+  if (const behaviour::BallChaser* fw = link.ball_chaser()) {
     std::printf("firmware: ball seen in %u of %u frames, now %s\n", fw->frames_with_ball(),
                 fw->frames(), phase_name(fw->phase()));
   }

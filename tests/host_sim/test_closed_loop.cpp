@@ -10,13 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
+#include <vector>
 
+#include "firmware/behaviour/ball_chaser.h"
 #include "hal/demo/brightness_seeker.h"
 #include "hal/joint_limits.h"
 #include "hal/motion.h"
 #include "hal/openr_image_layout.h"
 #include "host_sim/det_math.h"
-#include "host_sim/firmware_ball_chaser.h"
 #include "host_sim/firmware_cube.h"
 #include "host_sim/world_file.h"
 #include "test_support/digest.h"
@@ -160,7 +162,7 @@ TEST(ClosedLoop, HeadFindsTheBallAndTheRobotWalksToIt) {
   link.run_until(end_us);
   const double d1 = ball_distance_mm(link);
   const double e2 = gaze_error_deg(link);
-  const firmware::BallChaser& fw = *link.ball_chaser();
+  const behaviour::BallChaser& fw = *link.ball_chaser();
   std::printf("closed loop: distance %.0f -> %.0f mm in %.1f s; gaze error %.1f -> %.1f (1 s, pan %.1f)"
               " -> %.1f deg; ball in %u of %u frames; phase %d\n",
               d0, d1, static_cast<double>(end_us) * 1e-6, e0, e1, pan1, e2,
@@ -173,6 +175,61 @@ TEST(ClosedLoop, HeadFindsTheBallAndTheRobotWalksToIt) {
   // The robot walks towards it.
   EXPECT_LT(d1, 450.0);
   expect_commands_within_limits(link);
+}
+// The accelerometer end to end: the simulated body sways with the gait (pitch 0.02 rad at 4 Hz,
+// roll 0.03 rad at 2 Hz), the link publishes its specific force as odataACCELERATION, the binding
+// decodes it into the sensor snapshot and the firmware's consumer turns it into the body tilt and
+// roll of the camera pose. Compared per frame with the true attitude at the snapshot's sensor
+// frame (in camera_geometry's Rx(roll) Ry(tilt) order); the error is the accelerometer's noise
+// (0.05 m/s^2, ~5 mrad). Host only, like the walk above (4 s).
+TEST(ClosedLoop, AccelerometerGivesTheFirmwareTheBodyAttitude) {
+  LinkOptions o = ball_options();
+  o.has_start = true;
+  o.start.x_mm = 0;
+  o.start.y_mm = -600;
+  FirmwareLink link(lab(), o);
+  ASSERT_TRUE(link.ok()) << link.error();
+  std::vector<std::pair<double, double>> truth;  // by sensor frame number
+  std::uint32_t sensor_frames = 0;
+  double sum_err2 = 0, sum_truth2 = 0;
+  int frames = 0, walking_frames = 0;
+  while (link.simulator().now_us() < 4000000) {
+    link.step();
+    const LinkStats s = link.stats();
+    if (s.sensor_frames != sensor_frames) {
+      sensor_frames = s.sensor_frames;
+      const std::size_t n = static_cast<std::size_t>(link.simulator().now_us() / kSensorPeriodUs);
+      const BodyPose& b = link.simulator().robot().body;
+      const double sp = std::sin(b.pitch_rad), cp = std::cos(b.pitch_rad);
+      const double sr = std::sin(b.roll_rad), cr = std::cos(b.roll_rad);
+      if (truth.size() <= n) truth.resize(n + 1, {0.0, 0.0});
+      truth[n] = {std::atan2(sp, cp * cr), std::asin(cp * sr)};
+    }
+    if (!link.frame_rendered()) continue;
+    const behaviour::VisionConsumer& v = link.ball_chaser()->vision();
+    const std::size_t n = v.sensors().frame_number;
+    if (v.sensors().timestamp_us == 0 || n >= truth.size()) continue;  // no sensor frame yet
+    ASSERT_EQ(v.last_attitude_status(), behaviour::AttitudeStatus::kOk) << n;
+    const double et = v.pose().body_tilt_urad * 1e-6 - truth[n].first;
+    const double er = v.pose().body_roll_urad * 1e-6 - truth[n].second;
+    sum_err2 += et * et + er * er;
+    sum_truth2 += truth[n].first * truth[n].first + truth[n].second * truth[n].second;
+    ++frames;
+    walking_frames += link.request().vx_mm_s != 0.0 || link.request().omega_rad_s != 0.0;
+  }
+  const double rms_err = std::sqrt(sum_err2 / (2.0 * frames));
+  const double rms_truth = std::sqrt(sum_truth2 / (2.0 * frames));
+  std::printf("attitude end to end: %d frames (%d walking), rms error %.2f mrad, rms attitude %.2f "
+              "mrad (the error of assuming a level body)\n",
+              frames, walking_frames, rms_err * 1e3, rms_truth * 1e3);
+  EXPECT_GT(frames, 100);
+  EXPECT_GT(walking_frames, 30);
+  EXPECT_GT(rms_truth, 0.008);  // the body does sway: the comparison means something
+  EXPECT_LT(rms_err, 0.008);
+  EXPECT_LT(rms_err, 0.5 * rms_truth);
+  // Only the first camera frame (t = 0), which comes before the first sensor buffer (32 ms): its
+  // snapshot is all zeros (kNoGravity) and the pose is level.
+  EXPECT_EQ(link.ball_chaser()->vision().attitude_rejected(), 1u);
 }
 #endif
 

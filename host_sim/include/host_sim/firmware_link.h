@@ -37,14 +37,14 @@
 namespace aibo::hal::demo {
 class BrightnessSeeker;
 }
-namespace aibo::sim::firmware {
+namespace aibo::behaviour {
 class BallChaser;
 }
 
 namespace aibo::sim {
 
 enum class ConsumerKind : std::uint8_t {
-  kBall = 0,        // firmware::BallChaser: vision pipeline + find and walk to the ball
+  kBall = 0,        // behaviour::BallChaser: vision pipeline + find and walk to the ball
   kBrightness = 1,  // hal::demo::BrightnessSeeker: pan towards light
 };
 bool parse_consumer(const std::string& name, ConsumerKind* out);
@@ -122,7 +122,7 @@ class FirmwareLink {
   const MotionRequest& request() const;
 
   // The consumer behind the binding (null unless it is that kind).
-  const firmware::BallChaser* ball_chaser() const;
+  const behaviour::BallChaser* ball_chaser() const;
   const hal::demo::BrightnessSeeker* brightness_seeker() const;
 
   struct Impl;

@@ -1,12 +1,9 @@
-// BallChaser: the firmware side of the closed loop. A hal::FrameConsumer that runs the vision
-// frame pipeline (firmware/vision: segmentation, regions, objects) on every camera frame and does
-// the paper's find-and-walk-to-ball task: find the orange ball (sweep the head, then turn the
-// body), keep it centred with the head, turn the body towards it and walk up to it.
-//
-// Firmware rules apply (no heap, no floating point; built with aibo_firmware_library and gated on
-// the MIPS builds). It lives next to the simulator's firmware link until the firmware has a
-// behaviour module of its own; it only uses the HAL and firmware/vision, so it runs unchanged
-// behind the OPEN-R binding on the robot.
+// BallChaser: a hal::FrameConsumer that runs the per-frame vision consumer (vision_consumer.h:
+// camera pose from the head joints and the accelerometer's body tilt and roll, then the vision
+// pipeline) on every camera frame and does the paper's find-and-walk-to-ball task: find the orange
+// ball (sweep the head, then turn the body), keep it centred with the head, turn the body towards
+// it and walk up to it. It only uses the HAL and firmware/vision, so it runs unchanged behind the
+// OPEN-R binding on the robot and in host_sim's closed loop (docs/behaviour.md).
 //
 // Control, per frame (33 ms): the ball is the most probable kBall object of the frame.
 //  - Tracking: pan and tilt step towards the ball's centroid, half the pixel error converted to an
@@ -22,17 +19,18 @@
 //    kTurnFrames frames, then the head sweeps again.
 // Units: angles micro-radians, distances mm, velocities mm/s and mrad/s, pixels Q4.
 // Overflow: every product is below 2^31 (pixel errors < 2^12 Q4, gains < 2^9; bearings are
-// clamped to +-pi before scaling). Memory: the vision workspace and result (~168 KB) are members:
-// the object is a file-static or host-owned instance, never on a stack.
-#ifndef AIBO_HOST_SIM_FIRMWARE_BALL_CHASER_H
-#define AIBO_HOST_SIM_FIRMWARE_BALL_CHASER_H
+// clamped to +-pi before scaling). Memory: the vision consumer (~168 KB) is a member: the object
+// is a file-static or host-owned instance, never on a stack.
+#ifndef AIBO_FIRMWARE_BEHAVIOUR_BALL_CHASER_H
+#define AIBO_FIRMWARE_BEHAVIOUR_BALL_CHASER_H
 
 #include <cstdint>
 
+#include "firmware/behaviour/vision_consumer.h"
 #include "firmware/vision/vision_frame.h"
 #include "hal/frame_consumer.h"
 
-namespace aibo::sim::firmware {
+namespace aibo::behaviour {
 
 enum class ChasePhase : std::uint8_t { kSearchHead = 0, kSearchTurn = 1, kTrack = 2, kAtBall = 3 };
 
@@ -63,29 +61,30 @@ inline constexpr std::int32_t kStopHysteresisMm = 100;
 class BallChaser final : public hal::FrameConsumer {
  public:
   // `cube` must outlive the chaser (the robot loads it from the memory stick; the simulator
-  // trains it from ground truth). Body height and ball size are the simulated robot's and ball's.
-  explicit BallChaser(const vision::DefaultCube* cube);
+  // trains it from ground truth); body height and object sizes come from `config`.
+  explicit BallChaser(const vision::DefaultCube* cube,
+                      const RobotFieldConfig& config = kSimLabConfig);
 
   hal::MotionCommand on_frame(const hal::FrameView& frame, const hal::FrameStamp& stamp,
                               const hal::SensorSnapshot& sensors) override;
 
+  void set_cube(const vision::DefaultCube* cube) { vision_.set_cube(cube); }
+
   ChasePhase phase() const { return phase_; }
   bool ball_seen() const { return ball_seen_; }
   const vision::VisionObject& ball() const { return ball_; }  // of the last sighting
-  std::uint32_t frames() const { return frames_; }
+  std::uint32_t frames() const { return vision_.frames(); }
   std::uint32_t frames_with_ball() const { return frames_with_ball_; }
-  std::uint32_t frames_refused() const { return frames_refused_; }
-  const vision::FrameResult& result() const { return result_; }
-  vision::VisionParams& params() { return params_; }
+  std::uint32_t frames_refused() const { return vision_.frames_refused(); }
+  const vision::FrameResult& result() const { return vision_.result(); }
+  const VisionConsumer& vision() const { return vision_; }
+  vision::VisionParams& params() { return vision_.params(); }
 
  private:
   void track(hal::MotionCommand* c);
   void search(hal::MotionCommand* c);
 
-  const vision::DefaultCube* cube_;
-  vision::VisionParams params_;
-  vision::VisionWorkspace ws_;
-  vision::FrameResult result_;
+  VisionConsumer vision_;
   vision::VisionObject ball_;
   hal::HeadAngles target_;
   bool started_;
@@ -95,11 +94,9 @@ class BallChaser final : public hal::FrameConsumer {
   int sweep_ends_;
   int turn_frames_;
   std::int32_t sweep_dir_;  // +1 left, -1 right
-  std::uint32_t frames_;
   std::uint32_t frames_with_ball_;
-  std::uint32_t frames_refused_;
 };
 
-}  // namespace aibo::sim::firmware
+}  // namespace aibo::behaviour
 
 #endif

@@ -1,6 +1,6 @@
-#include "host_sim/firmware_ball_chaser.h"
+#include "firmware/behaviour/ball_chaser.h"
 
-namespace aibo::sim::firmware {
+namespace aibo::behaviour {
 namespace {
 
 using hal::HeadAngles;
@@ -16,53 +16,36 @@ std::int32_t abs32(std::int32_t v) { return v < 0 ? -v : v; }
 
 }  // namespace
 
-BallChaser::BallChaser(const vision::DefaultCube* cube)
-    : cube_(cube), params_(), ws_(), result_(), ball_(), target_(), started_(false),
-      ball_seen_(false), phase_(ChasePhase::kSearchHead), lost_frames_(kLostFrames), sweep_ends_(0),
-      turn_frames_(0), sweep_dir_(1), frames_(0), frames_with_ball_(0), frames_refused_(0) {
-  // The simulated ERS-7 stands with its body frame 95 mm above the floor (host_sim robot model);
-  // the lab's ball is 84 mm across.
-  params_.camera.body_height_dmm = 950;
-  params_.objects.ball_diameter_mm = 84;
-}
+BallChaser::BallChaser(const vision::DefaultCube* cube, const RobotFieldConfig& config)
+    : vision_(cube, config), ball_(), target_(), started_(false), ball_seen_(false),
+      phase_(ChasePhase::kSearchHead), lost_frames_(kLostFrames), sweep_ends_(0), turn_frames_(0),
+      sweep_dir_(1), frames_with_ball_(0) {}
 
-MotionCommand BallChaser::on_frame(const hal::FrameView& frame, const hal::FrameStamp&,
+MotionCommand BallChaser::on_frame(const hal::FrameView& frame, const hal::FrameStamp& stamp,
                                    const hal::SensorSnapshot& sensors) {
-  ++frames_;
   if (!started_) {
     // Start from where the head is (zeros before the first sensor frame are valid angles too).
     static_cast<void>(hal::clamp_head_angles(sensors.head, &target_));
     started_ = true;
   }
   ball_seen_ = false;
-  if (cube_ != nullptr && frame.valid()) {
-    const vision::CameraPose pose{sensors.head.tilt_urad, sensors.head.pan_urad,
-                                  sensors.head.nod_urad, 0, 0};
-    const vision::FrameStatus s = vision::process_frame(
-        frame.data(), static_cast<std::size_t>(hal::openr::kFrameBytes),
-        hal::openr::kDataTypeYCrCbHpf, frame.width(), frame.height(), pose, *cube_, params_, ws_,
-        result_);
-    if (s != vision::FrameStatus::kOk) {
-      ++frames_refused_;
-    } else {
-      std::uint16_t best = 0;
-      for (int i = 0; i < result_.objects.count && i < vision::kMaxObjects; ++i) {
-        const vision::VisionObject& o = result_.objects.objects[i];
-        if (o.type == vision::ObjectType::kBall && o.probability_q15 > best) {
-          best = o.probability_q15;
-          ball_ = o;
-          ball_seen_ = true;
-        }
+  if (vision_.process(frame, stamp, sensors) == vision::FrameStatus::kOk) {
+    const vision::FrameResult& r = vision_.result();
+    std::uint16_t best = 0;
+    for (int i = 0; i < r.objects.count && i < vision::kMaxObjects; ++i) {
+      const vision::VisionObject& o = r.objects.objects[i];
+      if (o.type == vision::ObjectType::kBall && o.probability_q15 > best) {
+        best = o.probability_q15;
+        ball_ = o;
+        ball_seen_ = true;
       }
     }
-  } else {
-    ++frames_refused_;
   }
 
   MotionCommand c{};
   c.flags = static_cast<std::uint8_t>(hal::kHasHead | hal::kHasWalk);
   if (ball_seen_) {
-    ++frames_with_ball_;
+    if (frames_with_ball_ != UINT32_MAX) ++frames_with_ball_;
     lost_frames_ = 0;
     if (phase_ == ChasePhase::kSearchHead || phase_ == ChasePhase::kSearchTurn) {
       phase_ = ChasePhase::kTrack;
@@ -95,9 +78,9 @@ void BallChaser::track(MotionCommand* c) {
   // Pixel error from the principal point (Q4): right of centre needs a negative pan step (pan > 0
   // turns left), below centre a negative tilt step (tilt < 0 looks down).
   const std::int32_t ex_q4 =
-      clamp(static_cast<std::int32_t>(ball_.centroid_x_q4) - params_.camera.cx_q4, -4096, 4096);
+      clamp(static_cast<std::int32_t>(ball_.centroid_x_q4) - vision_.params().camera.cx_q4, -4096, 4096);
   const std::int32_t ey_q4 =
-      clamp(static_cast<std::int32_t>(ball_.centroid_y_q4) - params_.camera.cy_q4, -4096, 4096);
+      clamp(static_cast<std::int32_t>(ball_.centroid_y_q4) - vision_.params().camera.cy_q4, -4096, 4096);
   const std::int32_t pan_step =
       clamp(-(ex_q4 * kUradPerQ4PixelX) / 2, -kMaxHeadStepUrad, kMaxHeadStepUrad);
   const std::int32_t tilt_step =
@@ -154,4 +137,4 @@ void BallChaser::search(MotionCommand* c) {
   }
 }
 
-}  // namespace aibo::sim::firmware
+}  // namespace aibo::behaviour
