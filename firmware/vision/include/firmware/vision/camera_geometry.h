@@ -32,8 +32,8 @@ struct CameraModel {
   std::int32_t fy_q4 = 3205;
   std::int32_t cx_q4 = 1643;
   std::int32_t cy_q4 = 1361;
-  // Body frame height above the floor when standing: not in our sources; 130 mm is an assumption
-  // to be replaced by the motion module's value.
+  // Body frame height above the floor when standing: not in our sources; 130 mm is only a default.
+  // The robot's consumer sets it from behaviour::RobotFieldConfig (firmware/behaviour).
   std::int32_t body_height_dmm = 1300;
   std::int32_t neck_x_dmm = 675;
   std::int32_t neck_z_dmm = 195;
