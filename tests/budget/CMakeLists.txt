@@ -35,7 +35,7 @@ aibo_test(test_budget_vision_setup
   LIBS aibo_budget_vision_setup aibo_budget_frames)
 
 aibo_test(test_budget_models
-  SOURCES test_cache_model.cpp test_cost_model.cpp test_stage_rules.cpp)
+  SOURCES test_cache_model.cpp test_cost_model.cpp test_stage_rules.cpp test_mips_decode.cpp)
 target_include_directories(test_budget_models PRIVATE ${PROJECT_SOURCE_DIR}/tools/qemu_plugin
                            ${PROJECT_SOURCE_DIR}/tools/budget)
 
@@ -83,6 +83,23 @@ find_program(AIBO_QEMU_MIPSEL qemu-mipsel NO_CMAKE_FIND_ROOT_PATH)
 if(NOT AIBO_TARGET STREQUAL "ers7" OR NOT plugin OR NOT tool OR NOT AIBO_QEMU_MIPSEL)
   return()
 endif()
+
+# The software-prefetch model of the plugin, end to end: MIPS kernels with and without `pref`
+# (prefetch/prefetch_workload.cpp, inline MIPS assembly: ERS-7 build only) under qemu with the
+# plugin, each kernel's counts against its instruction schedule (prefetch/CheckPrefetch.cmake).
+add_executable(budget_prefetch_workload prefetch/prefetch_workload.cpp workload/budget_markers.cpp)
+target_include_directories(budget_prefetch_workload PRIVATE workload)
+target_link_libraries(budget_prefetch_workload PRIVATE aibo_common_flags)
+target_compile_options(budget_prefetch_workload PRIVATE -O2 -Wall -Wextra
+                       $<$<BOOL:${AIBO_WERROR}>:-Werror>)
+add_test(NAME budget_prefetch_model
+  COMMAND ${CMAKE_COMMAND} "-DQEMU=${AIBO_QEMU_MIPSEL} -L /usr/mipsel-linux-gnu"
+          -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_prefetch_workload>
+          -DTOOL=${tool} -DRULES=${CMAKE_CURRENT_SOURCE_DIR}/prefetch/prefetch.rules
+          -DOUT=${PROJECT_BINARY_DIR}/budget/prefetch
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/prefetch/CheckPrefetch.cmake)
+set_tests_properties(budget_prefetch_model PROPERTIES LABELS "${AIBO_TARGET};budget"
+                     DEPENDS test_budget_models)
 
 set(real ${PROJECT_SOURCE_DIR}/../shared/data/real/tekkotsu_ers7)
 set(pngs "")

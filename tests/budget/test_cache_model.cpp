@@ -159,4 +159,142 @@ TEST(CacheModel, InstructionFetchUsesItsOwnL1) {
   EXPECT_EQ(n.l1i_misses, 2u);
 }
 
+// ---- Software prefetch (cm_hier_prefetch; docs/budget.md "Software prefetch") ----
+
+// A loop over `lines` fresh lines, one line per `body` instructions, reading each line's 8 words;
+// with `ahead` > 0 it prefetches the line `ahead` lines on at the top of each iteration.
+cm_counts stream(cm_hier* h, std::uint64_t lines, std::uint64_t body, std::uint64_t ahead) {
+  cm_counts n{};
+  const std::uint64_t base = 0x10000000;
+  for (std::uint64_t i = 0; i < lines; ++i) {
+    h->now = 1000 + i * body;
+    if (ahead > 0) cm_hier_prefetch(h, base + (i + ahead) * kLine, &n);
+    for (std::uint64_t w = 0; w < 8; ++w) {
+      h->now = 1000 + i * body + 1 + w;
+      cm_hier_data(h, base + i * kLine + 4 * w, 4, 0, &n);
+    }
+  }
+  return n;
+}
+
+TEST(CachePrefetch, TimelyPrefetchAheadHidesEveryMissButTheFirst) {
+  ASSERT_GE(4u * 100u, CM_PREF_TIMELY_INSNS);  // 4 lines of 100 instructions ahead: timely
+  auto plain = make_rm7000();
+  const cm_counts a = stream(plain.get(), 1024, 100, 0);
+  EXPECT_EQ(a.l1d_misses, 1024u);
+  EXPECT_EQ(a.l2_misses, 1024u);
+  EXPECT_EQ(a.prefs + a.pref_fills + a.pref_late + a.pref_stalled, 0u);
+  auto h = make_rm7000();
+  const cm_counts b = stream(h.get(), 1024, 100, 4);
+  EXPECT_EQ(b.prefs, 1024u);
+  EXPECT_EQ(b.pref_fills, 1024u);  // lines 4..1027: the last 4 are never demanded
+  EXPECT_EQ(b.pref_late, 0u);
+  EXPECT_EQ(b.pref_stalled, 0u);   // one fill per 100 instructions: a miss slot is always free
+  EXPECT_EQ(b.l1d_misses, 4u);     // lines 0..3, before the first prefetch lands
+  EXPECT_EQ(b.l2_misses, 4u);
+  EXPECT_EQ(b.loads, a.loads);
+}
+
+TEST(CachePrefetch, LatePrefetchCostsTheDemandMissItWasMeantToHide) {
+  ASSERT_LT(100u, CM_PREF_TIMELY_INSNS);  // one line of 100 instructions ahead: late
+  auto h = make_rm7000();
+  const cm_counts n = stream(h.get(), 1024, 100, 1);
+  EXPECT_EQ(n.pref_fills, 1024u);
+  EXPECT_EQ(n.pref_late, 1023u);  // lines 1..1023; line 1024 is never demanded
+  EXPECT_EQ(n.l1d_misses, 1024u);
+  EXPECT_EQ(n.l2_misses, 1024u);  // as without the prefetch
+}
+
+TEST(CachePrefetch, ThresholdIsExact) {
+  for (std::uint64_t gap : {std::uint64_t{CM_PREF_TIMELY_INSNS} - 1, std::uint64_t{CM_PREF_TIMELY_INSNS}}) {
+    auto h = make_rm7000();
+    cm_counts n{};
+    h->now = 500;
+    cm_hier_prefetch(h.get(), 0x2000, &n);
+    h->now = 500 + gap;
+    cm_hier_data(h.get(), 0x2004, 4, 0, &n);
+    const bool late = gap < CM_PREF_TIMELY_INSNS;
+    EXPECT_EQ(n.pref_late, late ? 1u : 0u) << gap;
+    EXPECT_EQ(n.l2_misses, late ? 1u : 0u) << gap;
+    EXPECT_EQ(n.l1d_misses, late ? 1u : 0u) << gap;
+    // Only the first demand decides: the next access hits either way.
+    cm_counts again{};
+    cm_hier_data(h.get(), 0x2008, 4, 0, &again);
+    EXPECT_EQ(again.l1d_misses + again.l2_misses, 0u);
+  }
+}
+
+TEST(CachePrefetch, ThirdFillWithinTheLatencyFindsBothMissSlotsBusy) {
+  ASSERT_EQ(CM_MISS_SLOTS, 2u);
+  auto h = make_rm7000();
+  cm_counts n{};
+  h->now = 1000;
+  for (std::uint64_t k = 0; k < 3; ++k) cm_hier_prefetch(h.get(), 0x30000 + k * 4096, &n);
+  EXPECT_EQ(n.pref_fills, 3u);
+  EXPECT_EQ(n.pref_stalled, 1u);
+  // The stalled one paid its latency at the prefetch: its demand is a plain hit, even soon.
+  h->now = 1001;
+  cm_counts d{};
+  cm_hier_data(h.get(), 0x30000 + 2 * 4096, 4, 0, &d);
+  EXPECT_EQ(d.l1d_misses + d.l2_misses + d.pref_late, 0u);
+  // A slot frees CM_PREF_TIMELY_INSNS instructions after its fill.
+  h->now = 1000 + CM_PREF_TIMELY_INSNS;
+  cm_hier_prefetch(h.get(), 0x40000, &n);
+  EXPECT_EQ(n.pref_stalled, 1u);
+}
+
+TEST(CachePrefetch, PrefetchOfACachedLineDoesNothing) {
+  auto h = make_rm7000();
+  cm_counts n{};
+  cm_hier_data(h.get(), 0x5000, 4, 0, &n);
+  const std::uint64_t l1_accesses = h->l1d.accesses;
+  h->now = 10;
+  cm_hier_prefetch(h.get(), 0x5010, &n);  // same line, in L1 D
+  EXPECT_EQ(n.prefs, 1u);
+  EXPECT_EQ(n.pref_fills, 0u);
+  EXPECT_EQ(h->l1d.accesses, l1_accesses);
+  // A line in L2 only: filled into L1 D without a bus transfer; demanded too soon it costs the
+  // L1 miss it would have, never an L2 miss.
+  auto g = make_rm7000();
+  cm_counts m{};
+  for (std::uint64_t a = 0; a < 32768; a += 32) cm_hier_data(g.get(), a, 4, 0, &m);  // > L1 D
+  cm_counts p{};
+  g->now = 100000;
+  cm_hier_prefetch(g.get(), 0, &p);
+  EXPECT_EQ(p.pref_fills, 0u);
+  g->now = 100010;
+  cm_hier_data(g.get(), 0, 4, 0, &p);
+  EXPECT_EQ(p.l1d_misses, 1u);
+  EXPECT_EQ(p.l2_misses, 0u);
+  EXPECT_EQ(p.pref_late, 0u);
+}
+
+TEST(CachePrefetch, PendingLineEvictedFromL1IsCheckedInL2) {
+  auto h = make_rm7000();
+  cm_counts n{};
+  h->now = 0;
+  cm_hier_prefetch(h.get(), 0x0, &n);
+  // Four more lines on L1 D set 0 (4 KB apart) evict it from L1 D, not from L2.
+  for (std::uint64_t k = 1; k <= 4; ++k) cm_hier_data(h.get(), k * 4096, 4, 0, &n);
+  cm_counts d{};
+  h->now = 50;  // too soon: the demand waits for memory
+  cm_hier_data(h.get(), 0x0, 4, 0, &d);
+  EXPECT_EQ(d.l1d_misses, 1u);
+  EXPECT_EQ(d.l2_misses, 1u);
+  EXPECT_EQ(d.pref_late, 1u);
+}
+
+TEST(CachePrefetch, DmaDropsAPendingPrefetch) {
+  auto h = make_rm7000();
+  cm_counts n{};
+  h->now = 0;
+  cm_hier_prefetch(h.get(), 0x8000, &n);
+  cm_hier_invalidate(h.get(), 0x8000, 32);
+  cm_counts d{};
+  h->now = 10;
+  cm_hier_data(h.get(), 0x8000, 4, 0, &d);
+  EXPECT_EQ(d.l2_misses, 1u);  // a plain miss of the new data, not a late prefetch
+  EXPECT_EQ(d.pref_late, 0u);
+}
+
 }  // namespace

@@ -2,6 +2,9 @@
 // calibration point of ers7-target.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "cache_model.h"
 #include "cost_model.h"
 
 namespace {
@@ -60,6 +63,48 @@ TEST(CostModel, CountsAdd) {
   EXPECT_EQ(a.insns, 11u);
   EXPECT_EQ(a.stores, 2u);
   EXPECT_EQ(a.l2_writebacks, 4u);
+}
+
+// Software prefetch: fills cost their bus transfer, stalled ones a full latency; the bus terms
+// come from the 800-1000 MB/s of ers7-target.md; no prefetch, no change.
+TEST(CostModel, PrefetchFillsCostTheBusTransfer) {
+  using aibo::budget::bus_line_cycles;
+  EXPECT_NEAR(aibo::budget::kLow.bus_line_cycles, 32.0 / 1000e6 * 576e6, 1e-9);
+  EXPECT_NEAR(aibo::budget::kCentral.bus_line_cycles, 32.0 / 900e6 * 576e6 * 1.25, 1e-9);
+  EXPECT_NEAR(aibo::budget::kHigh.bus_line_cycles, 32.0 / 800e6 * 576e6 * 1.5, 1e-9);
+  for (const auto& p : aibo::budget::kModels) {
+    EXPECT_LT(p.bus_line_cycles, p.memory_cycles) << p.name;  // a timely prefetch pays off
+  }
+  EXPECT_LT(aibo::budget::kLow.bus_line_cycles, aibo::budget::kCentral.bus_line_cycles);
+  EXPECT_LT(aibo::budget::kCentral.bus_line_cycles, aibo::budget::kHigh.bus_line_cycles);
+  Counts c;
+  c.insns = 1000;
+  c.l2_misses = 5;
+  c.prefs = 40;
+  c.pref_fills = 30;
+  c.pref_stalled = 2;
+  c.pref_late = 3;  // already among the 5 demand misses
+  const auto& p = aibo::budget::kHigh;
+  EXPECT_DOUBLE_EQ(aibo::budget::cycles(c, p),
+                   1000 * 1.4 + 5 * 150.0 + 28 * p.bus_line_cycles + 2 * 150.0);
+  Counts plain;
+  plain.insns = 1000;
+  plain.l2_misses = 5;
+  plain.pref_uncredited = 7;  // a pref the model does not credit changes nothing
+  EXPECT_DOUBLE_EQ(aibo::budget::cycles(plain, p), 1000 * 1.4 + 5 * 150.0);
+}
+
+// The timeliness threshold: N instructions at the lowest CPI cover the highest memory latency,
+// and the report's copy is the cache model's.
+TEST(CostModel, PrefetchTimelinessThresholdCoversTheSlowestMemory) {
+  double lowest_cpi = 1e9, highest_memory = 0;
+  for (const auto& p : aibo::budget::kModels) {
+    lowest_cpi = std::min(lowest_cpi, p.cpi);
+    highest_memory = std::max(highest_memory, p.memory_cycles);
+  }
+  EXPECT_GE(aibo::budget::kPrefTimelyInsns * lowest_cpi, highest_memory);
+  EXPECT_LT((aibo::budget::kPrefTimelyInsns - 1) * lowest_cpi, highest_memory);  // the least such N
+  EXPECT_EQ(aibo::budget::kPrefTimelyInsns, CM_PREF_TIMELY_INSNS);
 }
 
 }  // namespace

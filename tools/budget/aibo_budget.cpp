@@ -41,6 +41,8 @@ namespace {
 using aibo::budget::Counts;
 using aibo::budget::Estimate;
 
+using aibo::budget::kPrefTimelyInsns;
+
 std::string read_text(const std::string& path, bool* ok) {
   std::ifstream f(path, std::ios::binary);
   *ok = static_cast<bool>(f);
@@ -131,6 +133,19 @@ struct CountsFile {
   std::map<int, std::map<int, Counts>> by_frame;  // frame -> stage id -> counts
 };
 
+// Version 2 of the plugin's records appends the software-prefetch counters (version 1 files
+// have none: all 0).
+void read_prefetch_fields(std::istringstream& ls, Counts* c) {
+  Counts p;
+  if (ls >> p.prefs >> p.pref_uncredited >> p.pref_fills >> p.pref_late >> p.pref_stalled) {
+    c->prefs = p.prefs;
+    c->pref_uncredited = p.pref_uncredited;
+    c->pref_fills = p.pref_fills;
+    c->pref_late = p.pref_late;
+    c->pref_stalled = p.pref_stalled;
+  }
+}
+
 bool parse_counts(const std::string& text, CountsFile* cf) {
   std::istringstream in(text);
   std::string line;
@@ -150,6 +165,7 @@ bool parse_counts(const std::string& text, CountsFile* cf) {
       Counts c;
       if (ls >> frame >> stage >> c.insns >> c.loads >> c.stores >> c.l1i_misses >> c.l1d_misses >>
           c.l2_misses >> c.l2_writebacks) {
+        read_prefetch_fields(ls, &c);
         cf->by_frame[frame][stage] += c;
       }
     }
@@ -205,6 +221,7 @@ std::vector<FuncRow> parse_funcs(const std::string& funcs, const std::string& ma
       Counts c;
       if (ls >> stage >> start >> c.insns >> c.loads >> c.stores >> c.l1i_misses >> c.l1d_misses >>
           c.l2_misses >> c.l2_writebacks) {
+        read_prefetch_fields(ls, &c);
         const std::uint64_t a = std::stoull(start, nullptr, 16);
         const std::string name = a == 0 ? "(outside every function)"
                                  : names.count(a) ? names[a] : ("0x" + start);
@@ -397,6 +414,9 @@ int cmd_report(const std::vector<std::string>& args) {
      << aibo::budget::kCentral.l2_hit_cycles << " / " << aibo::budget::kHigh.l2_hit_cycles
      << " cycles, L2 miss " << aibo::budget::kLow.memory_cycles << " / "
      << aibo::budget::kCentral.memory_cycles << " / " << aibo::budget::kHigh.memory_cycles
+     << " cycles, prefetch fill (bus) " << fmt(aibo::budget::kLow.bus_line_cycles, 1) << " / "
+     << fmt(aibo::budget::kCentral.bus_line_cycles, 1) << " / "
+     << fmt(aibo::budget::kHigh.bus_line_cycles, 1)
      << " cycles, 576 MHz. Estimates, not measurements.\n\n";
   md << "Frames: " << frames.size() << ".\n\n## Per stage, mean per frame\n\n";
   md << "| stage | instructions | loads | stores | L1 I misses | L1 D misses | L2 misses | "
@@ -408,9 +428,12 @@ int cmd_report(const std::vector<std::string>& args) {
     const auto& p = aibo::budget::kModels[m];
     js << (m ? ", " : "") << "{\"name\": \"" << p.name << "\", \"cpi\": " << p.cpi
        << ", \"l2_hit_cycles\": " << p.l2_hit_cycles << ", \"memory_cycles\": " << p.memory_cycles
-       << "}";
+       << ", \"bus_line_cycles\": " << fmt(p.bus_line_cycles, 2) << "}";
   }
-  js << "],\n  \"frames\": " << frames.size() << ",\n  \"stages\": [\n";
+  js << "],\n  \"pref_timely_insns\": " << kPrefTimelyInsns << ",\n  \"frames\": "
+     << frames.size() << ",\n  \"stages\": [\n";
+  std::ostringstream pref_md;  // the software-prefetch table, rows only for stages that have any
+  bool any_pref = false;
   auto row = [&](const std::string& label, const std::vector<std::string>& list, bool last_json) {
     Counts total;
     double worst_high = 0;
@@ -431,15 +454,40 @@ int cmd_report(const std::vector<std::string>& args) {
        << ", \"stores\": " << fmt(mean(total.stores), 1) << ", \"l1i_misses\": "
        << fmt(mean(total.l1i_misses), 1) << ", \"l1d_misses\": " << fmt(mean(total.l1d_misses), 1)
        << ", \"l2_misses\": " << fmt(mean(total.l2_misses), 1) << ", \"l2_writebacks\": "
-       << fmt(mean(total.l2_writebacks), 1) << ", \"ms_low\": " << fmt(e.low_ms / nf, 4)
+       << fmt(mean(total.l2_writebacks), 1) << ", \"prefs\": " << fmt(mean(total.prefs), 1)
+       << ", \"pref_uncredited\": " << fmt(mean(total.pref_uncredited), 1)
+       << ", \"pref_fills\": " << fmt(mean(total.pref_fills), 1) << ", \"pref_late\": "
+       << fmt(mean(total.pref_late), 1) << ", \"pref_stalled\": " << fmt(mean(total.pref_stalled), 1)
+       << ", \"ms_low\": " << fmt(e.low_ms / nf, 4)
        << ", \"ms_central\": " << fmt(e.central_ms / nf, 4) << ", \"ms_high\": "
        << fmt(e.high_ms / nf, 4) << ", \"worst_frame_ms_high\": " << fmt(worst_high, 4) << "}"
        << (last_json ? "\n" : ",\n");
+    if (total.prefs + total.pref_uncredited + total.pref_fills + total.pref_late > 0) {
+      any_pref = true;
+      pref_md << "| " << label << " | " << fmt(mean(total.prefs), 0) << " | "
+              << fmt(mean(total.pref_uncredited), 0) << " | " << fmt(mean(total.pref_fills), 0)
+              << " | " << fmt(mean(total.pref_late), 0) << " | " << fmt(mean(total.pref_stalled), 0)
+              << " |\n";
+    }
   };
   for (const auto& s : stages) row(s, {s}, false);
   for (const auto& [label, list] : sums) row("**" + label + "**", list, false);
   row("**total**", {}, true);
   js << "  ],\n";
+  md << "\n## Software prefetch, mean per frame\n\n";
+  if (any_pref) {
+    md << "`pref` instructions credited (prefetches issued) and not credited (no anchor load or "
+          "store on the same base register in the block, or a hint the RM7000 ignores); lines "
+          "prefetched from memory (charged at the bus transfer); of those, demanded fewer than "
+       << kPrefTimelyInsns
+       << " instructions after their pref (late: charged as demand misses, in the L2 misses "
+          "above) and issued with both miss slots busy (stalled: a full memory latency). "
+          "docs/budget.md, \"Software prefetch\".\n\n| stage | prefs | uncredited | fills | late "
+          "| stalled |\n|---|---:|---:|---:|---:|---:|\n"
+       << pref_md.str();
+  } else {
+    md << "No `pref` instruction executed.\n";
+  }
 
   // Per frame.
   md << "\n## Per frame (all budget stages) against the " << fmt(aibo::budget::kFrameMs, 1)

@@ -17,17 +17,30 @@
  * Addresses outside every range inherit too. Nothing is added to the firmware: the markers are
  * functions of the measuring harness.
  *
+ * Software prefetch (docs/budget.md, "Software prefetch"): qemu translates MIPS IV `pref` as a
+ * no-op with no memory callback, and a v1 plugin cannot read registers. So at translation every
+ * instruction of a block is decoded (mips_decode.h); a pref gets an anchor, a load or store of
+ * the same block on the same base register with no write to it in between, and at execution its
+ * address is the anchor's access address (recorded by the anchor's memory callback) minus the
+ * anchor's offset plus the pref's. An anchor before the pref: the pref's own instruction
+ * callback issues the prefetch; an anchor after it: the anchor's memory callback issues it first,
+ * at the pref's instruction count. A pref without an anchor (or with a hint the RM7000 ignores)
+ * is counted as pref_uncredited and does nothing. Instruction counts for the prefetch timing are
+ * exact: the block's start count plus the instruction's index in the block.
+ *
  * Arguments: -plugin budget_plugin.so,map=<stage map>,out=<counts file>[,funcs=<file>]
  * Output (text, one record per line, read by `aibo_budget report`):
- *     budget-counts 1
+ *     budget-counts 2
  *     stage <id> <name>
  *     count <frame> <stage id> <insns> <loads> <stores> <l1i> <l1d> <l2> <l2 writebacks>
+ *           <prefs> <pref uncredited> <pref fills> <pref late> <pref stalled>
  * Frame 0 is everything before the first marker (start-up, table loading).
  * With funcs=, a second file breaks the same counts down by function (the stage-map range the
  * block belongs to) and running stage, summed over every frame after frame 0:
- *     budget-funcs 1
+ *     budget-funcs 2
  *     stage <id> <name>
  *     fn <stage id> <range start hex> <insns> <loads> <stores> <l1i> <l1d> <l2> <l2 writebacks>
+ *        <prefs> <pref uncredited> <pref fills> <pref late> <pref stalled>
  * Code outside every range is reported at range start 0.
  *
  * The plugin is host code and runs single-threaded guests only (the budget workloads are).
@@ -42,13 +55,18 @@
 #include <stdbool.h>
 
 #include "cache_model.h"
+#include "mips_decode.h"
 
 /* ---- qemu plugin API, version 1 (qemu 7.2) ---- */
 typedef uint64_t qemu_plugin_id_t;
 typedef uint32_t qemu_plugin_meminfo_t;
 struct qemu_plugin_tb;
 struct qemu_plugin_insn;
-typedef struct qemu_info_t qemu_info_t;
+/* Only the first member is read (the target name, "mipsel" or "mips": the byte order of the
+ * instruction words). */
+typedef struct qemu_info_t {
+  const char* target_name;
+} qemu_info_t;
 enum qemu_plugin_cb_flags { QEMU_PLUGIN_CB_NO_REGS, QEMU_PLUGIN_CB_R_REGS, QEMU_PLUGIN_CB_RW_REGS };
 enum qemu_plugin_mem_rw { QEMU_PLUGIN_MEM_R = 1, QEMU_PLUGIN_MEM_W, QEMU_PLUGIN_MEM_RW };
 typedef void (*qemu_plugin_vcpu_tb_trans_cb_t)(qemu_plugin_id_t id, struct qemu_plugin_tb* tb);
@@ -72,6 +90,11 @@ extern size_t qemu_plugin_tb_n_insns(const struct qemu_plugin_tb* tb);
 extern struct qemu_plugin_insn* qemu_plugin_tb_get_insn(const struct qemu_plugin_tb* tb,
                                                         size_t idx);
 extern uint64_t qemu_plugin_insn_vaddr(const struct qemu_plugin_insn* insn);
+extern const void* qemu_plugin_insn_data(const struct qemu_plugin_insn* insn);
+extern void qemu_plugin_register_vcpu_insn_exec_cb(struct qemu_plugin_insn* insn,
+                                                   qemu_plugin_vcpu_udata_cb_t cb,
+                                                   enum qemu_plugin_cb_flags flags,
+                                                   void* userdata);
 extern size_t qemu_plugin_insn_size(const struct qemu_plugin_insn* insn);
 extern unsigned int qemu_plugin_mem_size_shift(qemu_plugin_meminfo_t info);
 extern bool qemu_plugin_mem_is_store(qemu_plugin_meminfo_t info);
@@ -109,6 +132,16 @@ typedef struct tb_info {
   size_t fn_slot;   /* 1 + index of its range in g_ranges, 0 outside every range */
 } tb_info;
 
+/* Per instruction of a block (the memory callback's userdata; a pref's instruction callback's). */
+typedef struct insn_info {
+  uint32_t index;            /* in its block: instruction count = block start + index */
+  int32_t offset;            /* MD_MEM: the immediate; MD_PREF: the pref's */
+  uint64_t last_vaddr;       /* MD_MEM: address of its latest access */
+  struct insn_info* anchor;  /* MD_PREF with an anchor before it */
+  struct insn_info* deferred; /* MD_MEM: first pref (after its anchor = this) to issue */
+  struct insn_info* next;     /* MD_PREF: next pref deferred to the same anchor */
+} insn_info;
+
 /* ---- counters ---- */
 static cm_hier g_cache;
 static cm_counts* g_counts; /* [frame][stage] */
@@ -116,6 +149,9 @@ static size_t g_frames_cap;
 static size_t g_frame;
 static int g_current; /* running stage id (never negative) */
 static int g_in_dma;
+static uint64_t g_icount;  /* guest instructions executed before the running block */
+static uint64_t g_tb_base; /* instruction count at the running block's first instruction */
+static int g_big_endian;   /* guest instruction words are big-endian (qemu-mips) */
 static char g_out_path[4096];
 
 static int stage_id(const char* name) {
@@ -211,6 +247,11 @@ static void add_counts(cm_counts* a, const cm_counts* b) {
   a->l1d_misses += b->l1d_misses;
   a->l2_misses += b->l2_misses;
   a->l2_writebacks += b->l2_writebacks;
+  a->prefs += b->prefs;
+  a->pref_uncredited += b->pref_uncredited;
+  a->pref_fills += b->pref_fills;
+  a->pref_late += b->pref_late;
+  a->pref_stalled += b->pref_stalled;
 }
 
 /* Adds one event's counts to its stage and frame, and to its function when asked for. */
@@ -237,19 +278,52 @@ static void on_tb_exec(unsigned int vcpu, void* udata) {
     g_current = t->stage;
   }
   g_fn_current = t->fn_slot;
+  g_tb_base = g_icount;
+  g_icount += t->n_insns;
   memset(&d, 0, sizeof d);
   d.insns = t->n_insns;
+  g_cache.now = g_tb_base;
   if (!g_in_dma) cm_hier_fetch(&g_cache, t->vaddr, t->bytes, &d);
+  account(&d);
+}
+
+/* A pref: issues the prefetch at pref's instruction count, to the address its anchor's access
+ * gives. */
+static void issue_prefetch(const insn_info* pref, const insn_info* anchor, cm_counts* d) {
+  const uint64_t base = anchor->last_vaddr - (uint64_t)(int64_t)anchor->offset;
+  g_cache.now = g_tb_base + pref->index;
+  cm_hier_prefetch(&g_cache, base + (uint64_t)(int64_t)pref->offset, d);
+}
+
+/* Instruction callback of a pref whose anchor precedes it (or of one with no anchor). */
+static void on_pref(unsigned int vcpu, void* udata) {
+  const insn_info* p = (const insn_info*)udata;
+  cm_counts d;
+  (void)vcpu;
+  if (g_in_dma) return;
+  memset(&d, 0, sizeof d);
+  if (p->anchor) {
+    issue_prefetch(p, p->anchor, &d);
+  } else {
+    ++d.pref_uncredited;
+  }
   account(&d);
 }
 
 static void on_mem(unsigned int vcpu, qemu_plugin_meminfo_t info, uint64_t vaddr, void* udata) {
   uint32_t bytes = 1u << qemu_plugin_mem_size_shift(info);
   int store = qemu_plugin_mem_is_store(info) ? 1 : 0;
+  insn_info* ii = (insn_info*)udata;
+  const insn_info* p;
   cm_counts d;
   (void)vcpu;
-  (void)udata;
   memset(&d, 0, sizeof d);
+  ii->last_vaddr = vaddr;
+  if (!g_in_dma) {
+    /* Prefs before this anchor in the block executed already: their prefetches go first. */
+    for (p = ii->deferred; p; p = p->next) issue_prefetch(p, ii, &d);
+  }
+  g_cache.now = g_tb_base + ii->index;
   if (g_in_dma) {
     /* The device's writes bypass the caches; the CPU's copy loop is not robot work either. */
     if (store) cm_hier_invalidate(&g_cache, vaddr, bytes);
@@ -270,6 +344,8 @@ static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
   tb_info* t;
   const range* r;
   uint64_t last_end;
+  insn_info* ii;
+  md_insn* dec;
   (void)id;
   if (n == 0) return;
   t = (tb_info*)calloc(1, sizeof(tb_info));
@@ -283,12 +359,48 @@ static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
   t->stage = r ? r->stage : STAGE_INHERIT;
   t->is_entry = r ? (r->start == t->vaddr) : 0;
   t->fn_slot = r ? (size_t)(r - g_ranges) + 1u : 0u;
-  /* Translation blocks live as long as the guest; this small record does too. */
+  /* Translation blocks live as long as the guest; these small records do too. */
   qemu_plugin_register_vcpu_tb_exec_cb(tb, on_tb_exec, QEMU_PLUGIN_CB_NO_REGS, t);
+  ii = (insn_info*)calloc(n, sizeof(insn_info));
+  dec = (md_insn*)calloc(n, sizeof(md_insn));
+  if (!ii || !dec) abort();
   for (i = 0; i < n; ++i) {
-    qemu_plugin_register_vcpu_mem_cb(qemu_plugin_tb_get_insn(tb, i), on_mem,
-                                     QEMU_PLUGIN_CB_NO_REGS, QEMU_PLUGIN_MEM_RW, NULL);
+    struct qemu_plugin_insn* in = qemu_plugin_tb_get_insn(tb, i);
+    const uint8_t* b = (const uint8_t*)qemu_plugin_insn_data(in);
+    ii[i].index = (uint32_t)i;
+    if (qemu_plugin_insn_size(in) == 4u && b) {
+      const uint32_t w = g_big_endian ? ((uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 |
+                                         (uint32_t)b[2] << 8 | (uint32_t)b[3])
+                                      : ((uint32_t)b[3] << 24 | (uint32_t)b[2] << 16 |
+                                         (uint32_t)b[1] << 8 | (uint32_t)b[0]);
+      dec[i] = md_decode(w);
+    } else {
+      dec[i].kind = MD_OTHER; /* not a 32-bit MIPS word: may write anything */
+      dec[i].writes = MD_ALL_GPRS;
+    }
+    ii[i].offset = dec[i].offset;
   }
+  for (i = 0; i < n; ++i) {
+    struct qemu_plugin_insn* in = qemu_plugin_tb_get_insn(tb, i);
+    if (dec[i].kind == MD_PREF || dec[i].kind == MD_PREFX) {
+      int after = 0;
+      const long a = dec[i].kind == MD_PREF && md_pref_hint_modelled(dec[i].hint)
+                         ? md_find_anchor(dec, n, i, &after)
+                         : -1;
+      if (a >= 0 && after) {
+        /* Issued by the anchor's memory callback, in program order among its deferred prefs. */
+        insn_info** tail = &ii[a].deferred;
+        while (*tail) tail = &(*tail)->next;
+        *tail = &ii[i];
+      } else {
+        ii[i].anchor = a >= 0 ? &ii[a] : NULL;
+        qemu_plugin_register_vcpu_insn_exec_cb(in, on_pref, QEMU_PLUGIN_CB_NO_REGS, &ii[i]);
+      }
+    }
+    qemu_plugin_register_vcpu_mem_cb(in, on_mem, QEMU_PLUGIN_CB_NO_REGS, QEMU_PLUGIN_MEM_RW,
+                                     &ii[i]);
+  }
+  free(dec);
 }
 
 static void on_guest_exit(qemu_plugin_id_t id, void* udata) {
@@ -311,17 +423,21 @@ static void on_guest_exit(qemu_plugin_id_t id, void* udata) {
       qemu_plugin_outs(line);                      \
     }                                              \
   } while (0)
-  EMIT("budget-counts 1\n");
+  EMIT("budget-counts 2\n");
   for (s = 0; s < g_nstages; ++s) EMIT("stage %d %s\n", s, g_stage_names[s]);
   for (fr = 0; fr <= g_frame && fr < g_frames_cap; ++fr) {
     for (s = 0; s < g_nstages; ++s) {
       const cm_counts* n = &g_counts[fr * MAX_STAGES + (size_t)s];
-      if (n->insns == 0 && n->loads == 0 && n->stores == 0) continue;
-      EMIT("count %zu %d %llu %llu %llu %llu %llu %llu %llu\n", fr, s,
+      if (n->insns == 0 && n->loads == 0 && n->stores == 0 && n->prefs == 0 &&
+          n->pref_uncredited == 0 && n->pref_late == 0)
+        continue;
+      EMIT("count %zu %d %llu %llu %llu %llu %llu %llu %llu %llu %llu %llu %llu %llu\n", fr, s,
            (unsigned long long)n->insns, (unsigned long long)n->loads,
            (unsigned long long)n->stores, (unsigned long long)n->l1i_misses,
            (unsigned long long)n->l1d_misses, (unsigned long long)n->l2_misses,
-           (unsigned long long)n->l2_writebacks);
+           (unsigned long long)n->l2_writebacks, (unsigned long long)n->prefs,
+           (unsigned long long)n->pref_uncredited, (unsigned long long)n->pref_fills,
+           (unsigned long long)n->pref_late, (unsigned long long)n->pref_stalled);
     }
   }
 #undef EMIT
@@ -333,18 +449,22 @@ static void on_guest_exit(qemu_plugin_id_t id, void* udata) {
       qemu_plugin_outs("budget_plugin: cannot write the funcs file\n");
       return;
     }
-    fprintf(ff, "budget-funcs 1\n");
+    fprintf(ff, "budget-funcs 2\n");
     for (s = 0; s < g_nstages; ++s) fprintf(ff, "stage %d %s\n", s, g_stage_names[s]);
     for (slot = 0; slot <= g_nranges; ++slot) {
       for (s = 0; s < g_nstages; ++s) {
         const cm_counts* n = &g_fn_counts[slot * MAX_STAGES + (size_t)s];
-        if (n->insns == 0 && n->loads == 0 && n->stores == 0) continue;
-        fprintf(ff, "fn %d %llx %llu %llu %llu %llu %llu %llu %llu\n", s,
+        if (n->insns == 0 && n->loads == 0 && n->stores == 0 && n->prefs == 0 &&
+            n->pref_uncredited == 0 && n->pref_late == 0)
+          continue;
+        fprintf(ff, "fn %d %llx %llu %llu %llu %llu %llu %llu %llu %llu %llu %llu %llu %llu\n", s,
                 (unsigned long long)(slot ? g_ranges[slot - 1].start : 0u),
                 (unsigned long long)n->insns, (unsigned long long)n->loads,
                 (unsigned long long)n->stores, (unsigned long long)n->l1i_misses,
                 (unsigned long long)n->l1d_misses, (unsigned long long)n->l2_misses,
-                (unsigned long long)n->l2_writebacks);
+                (unsigned long long)n->l2_writebacks, (unsigned long long)n->prefs,
+                (unsigned long long)n->pref_uncredited, (unsigned long long)n->pref_fills,
+                (unsigned long long)n->pref_late, (unsigned long long)n->pref_stalled);
       }
     }
     fclose(ff);
@@ -356,7 +476,6 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
                                                                char** argv) {
   int i;
   const char* map = NULL;
-  (void)info;
   for (i = 0; i < argc; ++i) {
     if (strncmp(argv[i], "map=", 4) == 0) {
       map = argv[i] + 4;
@@ -369,6 +488,8 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
       return -1;
     }
   }
+  /* "mipsel" is little-endian; "mips" (and "mips64", "mipsn32") big-endian. */
+  g_big_endian = info && info->target_name && strstr(info->target_name, "el") == NULL;
   (void)stage_id("other"); /* stage 0: everything not in a named stage */
   if (map && load_map(map) != 0) {
     fprintf(stderr, "budget_plugin: cannot read stage map '%s'\n", map);

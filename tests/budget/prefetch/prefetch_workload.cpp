@@ -1,0 +1,142 @@
+// Test workload of the budget plugin's software-prefetch model (docs/budget.md, "Software
+// prefetch"; checked by CheckPrefetch.cmake on the ERS-7 build). Small MIPS kernels in inline
+// assembly, so the instructions between a pref and the demand of its line are known exactly:
+// each reads a freshly DMA'd buffer of kLines 32-byte lines, one line per loop iteration of
+// 100 instructions (8 loads, each followed by 11 ALU instructions, the pointer step, the branch
+// and its delay slot, and the pref, or a nop in the kernel without one; pf_unanchored has 102).
+// Every kernel runs twice, each time
+// after the "camera DMA" of the buffer (budget_markers.h), in a frame of its own; the check
+// reads the second (code warm, data cold).
+//
+//  pf_none         no pref: every line a demand miss
+//  pf_ahead_after  pref 0, 128(p) at the top: 4 lines (400 instructions) ahead, its anchor is the
+//                  first load AFTER it
+//  pf_ahead_before pref 4, 128(p) after the loads: anchor BEFORE it, streamed hint
+//  pf_ahead_neg    loop pointer q = line + 256, loads at -256..-228(q), pref 6, -128(q): another
+//                  base register, negative offsets, retained hint
+//  pf_late         pref 0, 32(p): one line (100 instructions) ahead, fewer than the 188 the model
+//                  needs: every prefetched line is late
+//  pf_unanchored   pref 0, 0($9) with $9 = p + 128 and no load on $9; and pref 0, 96(p) after the
+//                  pointer step (no load on p after it): neither has an anchor
+//
+//   prefetch_workload   (no arguments; prints nothing but errors)
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+
+#include "budget_markers.h"
+
+namespace {
+
+// 1024 lines (32 KB): larger than L1 D, and ~100 k instructions a kernel under qemu.
+constexpr std::size_t kLines = 1024;
+// The prefetches run up to 4 lines past the end: padding keeps them inside the DMA'd buffer.
+constexpr std::size_t kPadLines = 8;
+constexpr std::size_t kBytes = (kLines + kPadLines) * 32;
+
+alignas(32) std::uint8_t g_buf[kBytes];
+std::uint8_t g_src[kBytes];
+
+}  // namespace
+
+// One loop iteration per line; PRE and POST are the optional pref lines. .balign keeps the loop
+// (400 bytes) inside one 4 KB page, so qemu translates it as one block.
+#define AIBO_PF_LOOP(PRE, POST)                                   \
+  ".set push\n.set noreorder\n.balign 512\n"                     \
+  "1:\n" PRE                                                      \
+  ".irp k, 0,4,8,12,16,20,24,28\n"                                \
+  "lw $8, \\k(%[p])\n"                                            \
+  "addu %[s], %[s], $8\n"                                         \
+  ".rept 10\naddiu %[s], %[s], 1\n.endr\n"                        \
+  ".endr\n" POST                                                  \
+  "addiu %[p], %[p], 32\n"                                        \
+  "bne %[p], %[e], 1b\n"                                          \
+  "nop\n"                                                         \
+  ".set pop\n"
+
+#define AIBO_PF_KERNEL(NAME, PRE, POST)                                              \
+  extern "C" __attribute__((noinline, used)) std::uint32_t NAME(const std::uint8_t* p, \
+                                                                const std::uint8_t* e) { \
+    std::uint32_t s = 0;                                                             \
+    __asm__ volatile(AIBO_PF_LOOP(PRE, POST)                                         \
+                     : [p] "+r"(p), [s] "+r"(s)                                      \
+                     : [e] "r"(e)                                                    \
+                     : "$8", "$9", "memory");                                        \
+    return s;                                                                        \
+  }
+
+AIBO_PF_KERNEL(pf_none, "", "nop\n")
+AIBO_PF_KERNEL(pf_ahead_after, "pref 0, 128(%[p])\n", "")
+AIBO_PF_KERNEL(pf_ahead_before, "", "pref 4, 128(%[p])\n")
+AIBO_PF_KERNEL(pf_late, "pref 0, 32(%[p])\n", "")
+
+// The pointer runs 256 bytes (8 lines) ahead of the line it reads.
+extern "C" __attribute__((noinline, used)) std::uint32_t pf_ahead_neg(const std::uint8_t* p,
+                                                                      const std::uint8_t* e) {
+  std::uint32_t s = 0;
+  const std::uint8_t* q = p + 256;
+  const std::uint8_t* qe = e + 256;
+  __asm__ volatile(
+      ".set push\n.set noreorder\n.balign 512\n"
+      "1:\n"
+      ".irp k, 0,4,8,12,16,20,24,28\n"
+      "lw $8, \\k-256(%[q])\n"
+      "addu %[s], %[s], $8\n"
+      ".rept 10\naddiu %[s], %[s], 1\n.endr\n"
+      ".endr\n"
+      "pref 6, -128(%[q])\n"
+      "addiu %[q], %[q], 32\n"
+      "bne %[q], %[e], 1b\n"
+      "nop\n"
+      ".set pop\n"
+      : [q] "+r"(q), [s] "+r"(s)
+      : [e] "r"(qe)
+      : "$8", "memory");
+  return s;
+}
+
+// Two prefs without an anchor: on a register no load uses, and after the pointer step.
+extern "C" __attribute__((noinline, used)) std::uint32_t pf_unanchored(const std::uint8_t* p,
+                                                                       const std::uint8_t* e) {
+  std::uint32_t s = 0;
+  __asm__ volatile(
+      ".set push\n.set noreorder\n.balign 512\n"
+      "1:\n"
+      "addiu $9, %[p], 128\n"
+      "pref 0, 0($9)\n"
+      ".irp k, 0,4,8,12,16,20,24,28\n"
+      "lw $8, \\k(%[p])\n"
+      "addu %[s], %[s], $8\n"
+      ".rept 10\naddiu %[s], %[s], 1\n.endr\n"
+      ".endr\n"
+      "addiu %[p], %[p], 32\n"
+      "pref 0, 96(%[p])\n"
+      "bne %[p], %[e], 1b\n"
+      "nop\n"
+      ".set pop\n"
+      : [p] "+r"(p), [s] "+r"(s)
+      : [e] "r"(e)
+      : "$8", "$9", "memory");
+  return s;
+}
+
+int main() {
+  using Kernel = std::uint32_t (*)(const std::uint8_t*, const std::uint8_t*);
+  const Kernel kernels[] = {pf_none, pf_ahead_after, pf_ahead_before, pf_ahead_neg, pf_late,
+                            pf_unanchored};
+  for (std::size_t i = 0; i < kBytes; ++i) g_src[i] = static_cast<std::uint8_t>(i * 7u);
+  std::uint32_t first = 0;
+  int errors = 0;
+  for (std::size_t k = 0; k < sizeof kernels / sizeof kernels[0]; ++k) {
+    for (int run = 0; run < 2; ++run) {
+      aibo_budget_frame_mark();
+      aibo_budget_dma_frame(g_buf, g_src, kBytes);
+      const std::uint32_t s = kernels[k](g_buf, g_buf + kLines * 32);
+      if (k == 0 && run == 0) first = s;
+      if (s != first) ++errors;  // every kernel reads the same words
+    }
+  }
+  aibo_budget_frame_mark();
+  if (errors) std::fprintf(stderr, "prefetch_workload: kernels disagree\n");
+  return errors == 0 ? 0 : 1;
+}
