@@ -60,8 +60,15 @@ target_compile_options(budget_vision_workload PRIVATE -O2 -Wall -Wextra
 # The firmware pipeline on recorded simulator frames: host_sim renders the sequence and trains
 # the cube before the first frame marker (not counted), then process_frame() frame by frame.
 if(TARGET aibo_sim_firmware)
+  # The sequences (render + train), shared with the host benchmarks (bench/budget).
+  add_library(aibo_budget_sim_sequence STATIC workload/sim_sequence.cpp)
+  target_include_directories(aibo_budget_sim_sequence PUBLIC workload)
+  target_link_libraries(aibo_budget_sim_sequence PUBLIC aibo_sim_firmware aibo_sim_core
+                        aibo_fw_vision PRIVATE aibo_common_flags)
+  target_compile_options(aibo_budget_sim_sequence PRIVATE -O2 -Wall -Wextra
+                         $<$<BOOL:${AIBO_WERROR}>:-Werror>)
   add_executable(budget_sim_workload workload/sim_workload.cpp workload/budget_markers.cpp)
-  target_link_libraries(budget_sim_workload PRIVATE aibo_sim_firmware aibo_sim_core aibo_fw_vision
+  target_link_libraries(budget_sim_workload PRIVATE aibo_budget_sim_sequence aibo_fw_vision
                         aibo_common_flags)
   target_compile_options(budget_sim_workload PRIVATE -O2 -Wall -Wextra
                          $<$<BOOL:${AIBO_WERROR}>:-Werror>)
@@ -235,6 +242,7 @@ if(TARGET budget_sim_workload)
         -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_sim_workload>
         -DRULES=${PROJECT_SOURCE_DIR}/tools/budget/stages.rules
         "-DWORKLOAD_ARGS=--scenario|${scenario}|--motion|${motion}|--frames|5" -DRECORD=ON
+        -DRECORD_DEPS=${PROJECT_SOURCE_DIR}/host_sim/scenarios/${scenario}.json
         -DSIZE=${AIBO_SIZE_TOOL} "-DSIZE_FILES=${size_files}")
     add_test(NAME budget_sim_${name}_run COMMAND ${CMAKE_COMMAND} ${sim_run} -P ${run_script})
     add_test(NAME budget_sim_${name}_gate_frame_cap

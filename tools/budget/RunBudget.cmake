@@ -14,7 +14,9 @@
 #   these arguments replace the frame/table ones, PNGS/TABLE/SYNTHETIC are not used, and the
 #   source is "simulator"; with -DRECORD=ON the workload first runs under qemu WITHOUT the plugin
 #   with these arguments and `--record <OUT>/recording.bin` (rendering, cube training), then the
-#   plugin measures `--replay <OUT>/recording.bin`; -DSUMS=<label=a+b|...>: extra rows of the per-stage table (every mode);
+#   plugin measures `--replay <OUT>/recording.bin`; the recording is reused while the binary, the
+#   arguments and -DRECORD_DEPS=<file|...> (the scenario) hash the same (<OUT>/recording.key);
+#   -DSUMS=<label=a+b|...>: extra rows of the per-stage table (every mode);
 #   -DREPORT_ARGS=<arg|arg|...> (gates), -DSUFFIX=<name suffix of the gate report files>;
 #   -DCALIBRATE=<stages:ms:tolerance %>; -DALLOW_GATE_FAIL=ON: a failing gate is reported (in the
 #   Markdown/JSON and on the console) without failing the step (the budget_report target).
@@ -58,11 +60,36 @@ if(MODE STREQUAL "run")
   if(DEFINED WORKLOAD_ARGS)
     string(REPLACE "|" ";" workload_args "${WORKLOAD_ARGS}")
     if(RECORD)
-      execute_process(COMMAND ${qemu_cmd} "${BINARY}" ${workload_args}
-        --record "${OUT}/recording.bin"
-        RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-      check_run("recording under qemu")
-      message("${out}")
+      # The recording is a function of the workload binary (host_sim, the cube training and
+      # the pipeline are linked in), its arguments and the files it reads (RECORD_DEPS: the
+      # scenario): with the same key the previous recording is reused.
+      file(SHA256 "${BINARY}" key)
+      string(APPEND key " ${WORKLOAD_ARGS}")
+      string(REPLACE "|" ";" record_deps "${RECORD_DEPS}")
+      foreach(dep IN LISTS record_deps)
+        if(NOT EXISTS "${dep}")
+          message(FATAL_ERROR "budget: recording input ${dep} missing")
+        endif()
+        file(SHA256 "${dep}" h)
+        string(APPEND key " ${h}")
+      endforeach()
+      string(SHA256 key "${key}")
+      set(old_key "")
+      if(EXISTS "${OUT}/recording.key" AND EXISTS "${OUT}/recording.bin")
+        file(READ "${OUT}/recording.key" old_key)
+        string(STRIP "${old_key}" old_key)
+      endif()
+      if(old_key STREQUAL key)
+        message("budget: recording up to date, reused (${OUT}/recording.bin, key ${key})")
+      else()
+        file(REMOVE "${OUT}/recording.key")
+        execute_process(COMMAND ${qemu_cmd} "${BINARY}" ${workload_args}
+          --record "${OUT}/recording.bin"
+          RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+        check_run("recording under qemu")
+        message("${out}")
+        file(WRITE "${OUT}/recording.key" "${key}\n")
+      endif()
       set(workload_args --replay "${OUT}/recording.bin")
     endif()
     file(WRITE "${OUT}/source.txt" "simulator\n")
