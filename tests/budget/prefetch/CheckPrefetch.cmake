@@ -103,6 +103,19 @@ expect(pf_unanchored uncredited ${n}*2 0)
 expect(pf_unanchored prefs 0 0)
 expect(pf_unanchored fills 0 0)
 expect(pf_unanchored l2 ${n} 4)
+# Three bands, one line of each per 294-instruction iteration, 4 lines ahead: 768 fills (256 a
+# band), the first 4 lines of each band demand misses. Issued together, the third pref of each
+# iteration finds both miss slots busy (every iteration: 256 stalls); one before each band's
+# loads (97 instructions apart, so a slot is always 188 instructions old), none.
+foreach(k pf_bands_burst pf_bands_spread)
+  expect(${k} loads 256*24 8)
+  expect(${k} prefs 768 0)
+  expect(${k} fills 768 0)
+  expect(${k} late 0 0)
+  expect(${k} l2 12 4)
+endforeach()
+expect(pf_bands_burst stalled 256 0)
+expect(pf_bands_spread stalled 0 0)
 
 execute_process(COMMAND "${TOOL}" report --counts "${OUT}/counts.txt" --md "${OUT}/prefetch-report.md"
   --json "${OUT}/prefetch-report.json" --title "Budget plugin: software-prefetch test kernels"

@@ -18,6 +18,10 @@
 //                  needs: every prefetched line is late
 //  pf_unanchored   pref 0, 0($9) with $9 = p + 128 and no load on $9; and pref 0, 96(p) after the
 //                  pointer step (no load on p after it): neither has an anchor
+// Two kernels over three "bands" (like the camera's Y, Cr, Cb) of kBandLines lines, kBandBytes
+// apart, one line of each per iteration of 294 instructions, each band's line 4 ahead prefetched:
+//  pf_bands_burst  the three prefs together at the top: the third finds both miss slots busy
+//  pf_bands_spread one pref before each band's loads, 97 instructions apart: never stalls
 //
 //   prefetch_workload   (no arguments; prints nothing but errors)
 #include <cstddef>
@@ -36,6 +40,11 @@ constexpr std::size_t kBytes = (kLines + kPadLines) * 32;
 
 alignas(32) std::uint8_t g_buf[kBytes];
 std::uint8_t g_src[kBytes];
+
+// 256 lines a band (8 KB), the same 4-line padding margin; the band distance is a 16-bit offset.
+constexpr std::size_t kBandLines = 256;
+constexpr std::size_t kBandBytes = (kBandLines + kPadLines) * 32;  // 8448, see AIBO_PF_B1
+alignas(32) std::uint8_t g_bands[3 * kBandBytes];
 
 }  // namespace
 
@@ -69,6 +78,41 @@ AIBO_PF_KERNEL(pf_none, "", "nop\n")
 AIBO_PF_KERNEL(pf_ahead_after, "pref 0, 128(%[p])\n", "")
 AIBO_PF_KERNEL(pf_ahead_before, "", "pref 4, 128(%[p])\n")
 AIBO_PF_KERNEL(pf_late, "pref 0, 32(%[p])\n", "")
+
+// One band's line: 8 loads, each followed by 11 ALU instructions (96 instructions).
+#define AIBO_PF_BAND(OFF)                                         \
+  ".irp k, 0,4,8,12,16,20,24,28\n"                                \
+  "lw $8, " OFF "+\\k(%[p])\n"                                    \
+  "addu %[s], %[s], $8\n"                                         \
+  ".rept 10\naddiu %[s], %[s], 1\n.endr\n"                        \
+  ".endr\n"
+#define AIBO_PF_B1 "8448"
+#define AIBO_PF_B2 "16896"
+static_assert(kBandBytes == 8448, "AIBO_PF_B1/B2 are the band distance and twice it");
+
+#define AIBO_PF_BANDS_KERNEL(NAME, P0, P1, P2)                                      \
+  extern "C" __attribute__((noinline, used)) std::uint32_t NAME(const std::uint8_t* p, \
+                                                                const std::uint8_t* e) { \
+    std::uint32_t s = 0;                                                             \
+    __asm__ volatile(".set push\n.set noreorder\n.balign 2048\n"                    \
+                     "1:\n" P0 AIBO_PF_BAND("0") P1 AIBO_PF_BAND(AIBO_PF_B1) P2        \
+                     AIBO_PF_BAND(AIBO_PF_B2)                                        \
+                     "addiu %[p], %[p], 32\n"                                        \
+                     "bne %[p], %[e], 1b\n"                                          \
+                     "nop\n"                                                         \
+                     ".set pop\n"                                                    \
+                     : [p] "+r"(p), [s] "+r"(s)                                      \
+                     : [e] "r"(e)                                                    \
+                     : "$8", "memory");                                              \
+    return s;                                                                        \
+  }
+
+AIBO_PF_BANDS_KERNEL(pf_bands_burst,
+                     "pref 0, 128(%[p])\npref 0, " AIBO_PF_B1 "+128(%[p])\npref 0, " AIBO_PF_B2
+                     "+128(%[p])\n",
+                     "", "")
+AIBO_PF_BANDS_KERNEL(pf_bands_spread, "pref 0, 128(%[p])\n",
+                     "pref 0, " AIBO_PF_B1 "+128(%[p])\n", "pref 0, " AIBO_PF_B2 "+128(%[p])\n")
 
 // The pointer runs 256 bytes (8 lines) ahead of the line it reads.
 extern "C" __attribute__((noinline, used)) std::uint32_t pf_ahead_neg(const std::uint8_t* p,
@@ -136,6 +180,18 @@ int main() {
       if (s != first) ++errors;  // every kernel reads the same words
     }
   }
+  const Kernel band_kernels[] = {pf_bands_burst, pf_bands_spread};
+  std::uint32_t band_first = 0;
+  for (std::size_t k = 0; k < sizeof band_kernels / sizeof band_kernels[0]; ++k) {
+    for (int run = 0; run < 2; ++run) {
+      aibo_budget_frame_mark();
+      aibo_budget_dma_frame(g_bands, g_src, sizeof g_bands);
+      const std::uint32_t s = band_kernels[k](g_bands, g_bands + kBandLines * 32);
+      if (k == 0 && run == 0) band_first = s;
+      if (s != band_first) ++errors;
+    }
+  }
+  static_assert(sizeof g_bands <= sizeof g_src, "the bands' DMA source");
   aibo_budget_frame_mark();
   if (errors) std::fprintf(stderr, "prefetch_workload: kernels disagree\n");
   return errors == 0 ? 0 : 1;
