@@ -486,7 +486,7 @@ int cmd_report(const std::vector<std::string>& args) {
           "| stalled |\n|---|---:|---:|---:|---:|---:|\n"
        << pref_md.str();
   } else {
-    md << "No `pref` instruction executed.\n";
+    md << "No `pref` instruction executed in a budget stage.\n";
   }
 
   // Per frame.
