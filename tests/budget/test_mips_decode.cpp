@@ -117,4 +117,31 @@ TEST(MipsDecode, AnchorIsTheNearestAccessOnTheBaseWithNoWriteInBetween) {
   EXPECT_EQ(anchor({lbu(kV0, 0, kA1), 0x1fu << 26, pref(0, 32, kA1)}, 2, &after), -1);
 }
 
+TEST(MipsDecode, SyscallMayWriteEveryRegister) {
+  EXPECT_EQ(md_decode(0x0000000cu).writes, static_cast<std::uint32_t>(MD_ALL_GPRS));
+}
+
+std::vector<md_insn> decode_all(const std::vector<std::uint32_t>& words) {
+  std::vector<md_insn> d;
+  for (std::uint32_t w : words) d.push_back(md_decode(w));
+  return d;
+}
+
+// The run-time rule across blocks: which accesses leave their base value at the block's end, and
+// whether a pref's base is written before it in its block.
+TEST(MipsDecode, BaseValuesLiveAtTheEndOfABlock) {
+  const auto d = decode_all({lbu(kV0, -1248, kA1), addiu(kA1, kA1, 1), lbu(kV1, -1041, kA1),
+                             lbu(kT0, -1457, kA1), sw(kT0, 4, kA0), lw(kA0, 0, kA0)});
+  EXPECT_FALSE(md_live_at_end(d.data(), d.size(), 0));  // a1 written after it
+  EXPECT_FALSE(md_live_at_end(d.data(), d.size(), 2));  // superseded by the next access on a1
+  EXPECT_TRUE(md_live_at_end(d.data(), d.size(), 3));
+  EXPECT_FALSE(md_live_at_end(d.data(), d.size(), 4));  // a0 written by the load after it
+  EXPECT_FALSE(md_live_at_end(d.data(), d.size(), 5));  // a load into its own base
+  EXPECT_FALSE(md_live_at_end(d.data(), d.size(), 1));  // not an access
+  const auto p = decode_all({itype(0x0c, kA0, kV0, 31), pref(6, -208, kV1), addiu(kV1, kV1, 1),
+                             pref(6, 0, kV1)});
+  EXPECT_FALSE(md_written_before(p.data(), 1, kV1));
+  EXPECT_TRUE(md_written_before(p.data(), 3, kV1));
+}
+
 }  // namespace

@@ -24,7 +24,12 @@
  * address is the anchor's access address (recorded by the anchor's memory callback) minus the
  * anchor's offset plus the pref's. An anchor before the pref: the pref's own instruction
  * callback issues the prefetch; an anchor after it: the anchor's memory callback issues it first,
- * at the pref's instruction count. A pref without an anchor (or with a hint the RM7000 ignores)
+ * at the pref's instruction count. A pref with no anchor in its block but no write of its base
+ * before it in the block falls back on the run-time register state: every executed block clears
+ * the registers it may write and records the base values its last accesses establish
+ * (anchor address - offset), so the pref uses the value of its base register the last access on
+ * it gave, if no block wrote the register since (a conditional `pref` in a block of its own
+ * after a loop body's loads). A pref with neither (or with a hint the RM7000 ignores)
  * is counted as pref_uncredited and does nothing. Instruction counts for the prefetch timing are
  * exact: the block's start count plus the instruction's index in the block.
  *
@@ -130,6 +135,9 @@ typedef struct tb_info {
   int stage;        /* stage id, or STAGE_INHERIT / STAGE_FRAME / STAGE_DMA */
   int is_entry;     /* first block of its function (frame markers count only there) */
   size_t fn_slot;   /* 1 + index of its range in g_ranges, 0 outside every range */
+  uint32_t writes;  /* general registers the block may write */
+  uint32_t n_live;  /* accesses whose base value still holds at the block's end */
+  struct insn_info** live;
 } tb_info;
 
 /* Per instruction of a block (the memory callback's userdata; a pref's instruction callback's). */
@@ -140,6 +148,8 @@ typedef struct insn_info {
   struct insn_info* anchor;  /* MD_PREF with an anchor before it */
   struct insn_info* deferred; /* MD_MEM: first pref (after its anchor = this) to issue */
   struct insn_info* next;     /* MD_PREF: next pref deferred to the same anchor */
+  uint32_t base;              /* MD_MEM, MD_PREF: base register */
+  int entry_state;            /* MD_PREF without anchor, base not written before it in the block */
 } insn_info;
 
 /* ---- counters ---- */
@@ -152,6 +162,10 @@ static int g_in_dma;
 static uint64_t g_icount;  /* guest instructions executed before the running block */
 static uint64_t g_tb_base; /* instruction count at the running block's first instruction */
 static int g_big_endian;   /* guest instruction words are big-endian (qemu-mips) */
+/* Run-time base-register knowledge at the start of the running block (see the header). */
+static uint64_t g_reg_val[32];
+static uint32_t g_reg_known;
+static const tb_info* g_prev_tb;
 static char g_out_path[4096];
 
 static int stage_id(const char* name) {
@@ -266,6 +280,18 @@ static void on_tb_exec(unsigned int vcpu, void* udata) {
   const tb_info* t = (const tb_info*)udata;
   cm_counts d;
   (void)vcpu;
+  if (g_prev_tb) {
+    /* The block that just ran: its writes, then the base values its last accesses gave. */
+    const tb_info* p = g_prev_tb;
+    uint32_t k;
+    g_reg_known &= ~p->writes;
+    for (k = 0; k < p->n_live; ++k) {
+      const insn_info* a = p->live[k];
+      g_reg_known |= 1u << a->base;
+      g_reg_val[a->base] = a->last_vaddr - (uint64_t)(int64_t)a->offset;
+    }
+  }
+  g_prev_tb = t;
   if (t->stage == STAGE_FRAME) {
     if (t->is_entry) ++g_frame;
     g_in_dma = 0;
@@ -304,6 +330,9 @@ static void on_pref(unsigned int vcpu, void* udata) {
   memset(&d, 0, sizeof d);
   if (p->anchor) {
     issue_prefetch(p, p->anchor, &d);
+  } else if (p->entry_state && (g_reg_known & (1u << p->base))) {
+    g_cache.now = g_tb_base + p->index;
+    cm_hier_prefetch(&g_cache, g_reg_val[p->base] + (uint64_t)(int64_t)p->offset, &d);
   } else {
     ++d.pref_uncredited;
   }
@@ -379,6 +408,19 @@ static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
       dec[i].writes = MD_ALL_GPRS;
     }
     ii[i].offset = dec[i].offset;
+    ii[i].base = dec[i].base;
+    t->writes |= dec[i].writes;
+  }
+  for (i = 0; i < n; ++i) {
+    if (md_live_at_end(dec, n, i)) ++t->n_live;
+  }
+  if (t->n_live) {
+    size_t k = 0;
+    t->live = (insn_info**)calloc(t->n_live, sizeof(insn_info*));
+    if (!t->live) abort();
+    for (i = 0; i < n; ++i) {
+      if (md_live_at_end(dec, n, i)) t->live[k++] = &ii[i];
+    }
   }
   for (i = 0; i < n; ++i) {
     struct qemu_plugin_insn* in = qemu_plugin_tb_get_insn(tb, i);
@@ -394,6 +436,8 @@ static void on_tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
         *tail = &ii[i];
       } else {
         ii[i].anchor = a >= 0 ? &ii[a] : NULL;
+        ii[i].entry_state = a < 0 && dec[i].kind == MD_PREF && md_pref_hint_modelled(dec[i].hint) &&
+                            !md_written_before(dec, i, dec[i].base);
         qemu_plugin_register_vcpu_insn_exec_cb(in, on_pref, QEMU_PLUGIN_CB_NO_REGS, &ii[i]);
       }
     }

@@ -16,6 +16,10 @@
  * its base comes after its address). The pref's address is then
  *     anchor's access address - anchor offset + pref offset.
  * PREFX (COP1X, base + index) has no immediate and is reported as MD_PREFX (never credited).
+ * md_written_before() and md_live_at_end() support the plugin's second rule, across blocks: a pref
+ * with no anchor in its block and no write of its base before it in the block uses the base value
+ * the last anchor access on that register established, when no executed block wrote the register
+ * since (budget_plugin.c tracks that at run time from the blocks' write sets).
  *
  * Plain C99, no heap, no state.
  */
@@ -64,8 +68,10 @@ static inline md_insn md_decode(uint32_t w) {
   switch (op) {
     case 0x00: /* SPECIAL */
       switch (funct) {
+        case 0x0c: /* SYSCALL: the kernel writes v0, v1, a3 (and a signal handler anything) */
+          d.writes = MD_ALL_GPRS;
+          break;
         case 0x08: /* JR */
-        case 0x0c: /* SYSCALL */
         case 0x0d: /* BREAK */
         case 0x0f: /* SYNC */
         case 0x11: /* MTHI */
@@ -165,6 +171,29 @@ static inline long md_find_anchor(const md_insn* insns, size_t n, size_t p, int*
     if (insns[j].writes & md_bit(b)) break;
   }
   return -1;
+}
+
+/* 1 when an instruction of insns[0..p) may write register r. */
+static inline int md_written_before(const md_insn* insns, size_t p, uint32_t r) {
+  size_t j;
+  for (j = 0; j < p; ++j) {
+    if (insns[j].writes & md_bit(r)) return 1;
+  }
+  return 0;
+}
+
+/* 1 when insns[j] is a memory access whose base register still holds the same value at the end
+ * of the block: it does not write its own base, no later instruction may write it, and no later
+ * access on the same base supersedes it. */
+static inline int md_live_at_end(const md_insn* insns, size_t n, size_t j) {
+  const uint32_t b = insns[j].base;
+  size_t k;
+  if (insns[j].kind != MD_MEM || b == 0u || (insns[j].writes & md_bit(b))) return 0;
+  for (k = j + 1; k < n; ++k) {
+    if (insns[k].writes & md_bit(b)) return 0;
+    if (insns[k].kind == MD_MEM && insns[k].base == b) return 0;
+  }
+  return 1;
 }
 
 #ifdef __cplusplus

@@ -116,6 +116,30 @@ foreach(k pf_bands_burst pf_bands_spread)
 endforeach()
 expect(pf_bands_burst stalled 256 0)
 expect(pf_bands_spread stalled 0 0)
+# GCC's code for the firmware's pattern (16 rows of 208 pixels, OPEN-R row layout): each band row
+# of 208 bytes spans lines 0-6, 6-12, 13-19 of its 1248-byte row, 20 lines a row. Without pref:
+# 16 x 20 demand misses. With the next row's three bands prefetched at every pixel: 3 x 208 x 16
+# credited prefs (GCC puts them on the band loads' pointer), 20 fills a row for rows 1..16, none
+# late (a row = 208 pixels ahead), row 0's 20 lines the only demand misses; at each row start the
+# three bands begin new lines together, and the third fill stalls: one a row.
+expect(pf_gcc_rows_plain l2 320 4)
+expect(pf_gcc_rows_plain prefs 0 0)
+expect(pf_gcc_rows_prefetch prefs 9984 0)
+expect(pf_gcc_rows_prefetch uncredited 0 0)
+expect(pf_gcc_rows_prefetch fills 320 0)
+expect(pf_gcc_rows_prefetch late 0 0)
+expect(pf_gcc_rows_prefetch stalled 16 0)
+expect(pf_gcc_rows_prefetch l2 20 4)
+# The same prefetches only at x % 32 == 0: GCC puts the three prefs in a block of their own (no
+# load on their base); credited through the base value the loop body's last band load left. 7
+# bursts of three a row, each with a new line per band except the last (Y's line 6 is Cr's first):
+# 3 x 7 x 16 prefs, the same 320 fills, and the third of each full burst stalls: 6 a row.
+expect(pf_gcc_rows_every32 prefs 336 0)
+expect(pf_gcc_rows_every32 uncredited 0 0)
+expect(pf_gcc_rows_every32 fills 320 0)
+expect(pf_gcc_rows_every32 late 0 0)
+expect(pf_gcc_rows_every32 stalled 96 0)
+expect(pf_gcc_rows_every32 l2 20 4)
 
 execute_process(COMMAND "${TOOL}" report --counts "${OUT}/counts.txt" --md "${OUT}/prefetch-report.md"
   --json "${OUT}/prefetch-report.json" --title "Budget plugin: software-prefetch test kernels"

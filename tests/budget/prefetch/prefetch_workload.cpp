@@ -22,6 +22,14 @@
 // apart, one line of each per iteration of 294 instructions, each band's line 4 ahead prefetched:
 //  pf_bands_burst  the three prefs together at the top: the third finds both miss slots busy
 //  pf_bands_spread one pref before each band's loads, 97 instructions apart: never stalls
+// And GCC's own code for the pattern the firmware's fused lookup loop will use: a per-pixel loop
+// over kRows rows of an OPEN-R-like buffer (row stride 1248 bytes, Y at +0, Cr at +208, Cb at
+// +416), a table lookup and a label store per pixel, in C++:
+//  pf_gcc_rows_plain    no prefetch
+//  pf_gcc_rows_prefetch __builtin_prefetch of the next row's three bands at every pixel (GCC
+//                       emits `pref 6, 0/208/416(v)` on the pointer its band loads use)
+//  pf_gcc_rows_every32  the same prefetches only when x % 32 == 0: GCC puts them in a block of
+//                       their own, with no load: credited through the run-time base value
 //
 //   prefetch_workload   (no arguments; prints nothing but errors)
 #include <cstddef>
@@ -114,6 +122,37 @@ AIBO_PF_BANDS_KERNEL(pf_bands_burst,
 AIBO_PF_BANDS_KERNEL(pf_bands_spread, "pref 0, 128(%[p])\n",
                      "pref 0, " AIBO_PF_B1 "+128(%[p])\n", "pref 0, " AIBO_PF_B2 "+128(%[p])\n")
 
+// 16 rows of the OPEN-R layout; the prefetch version also touches row 16 (inside g_buf).
+constexpr int kRows = 16;
+constexpr std::size_t kRowBytes = 6 * 208;
+static_assert((kRows + 1) * kRowBytes <= kBytes, "the rows fit the DMA'd buffer");
+std::uint8_t g_table[64];
+std::uint8_t g_labels[kRows * 208];
+
+// Band reads, a 64-byte table (stays in L1 D: only the frame's lines miss) and a label store.
+#define AIBO_PF_ROWS_KERNEL(NAME, PREFETCH)                                                  \
+  extern "C" __attribute__((noinline, used)) std::uint32_t NAME(const std::uint8_t* frame, \
+                                                                const std::uint8_t*) {     \
+    for (int r = 0; r < kRows; ++r) {                                                       \
+      const std::uint8_t* p = frame + static_cast<std::size_t>(r) * kRowBytes;              \
+      std::uint8_t* out = g_labels + r * 208;                                               \
+      for (int x = 0; x < 208; ++x) {                                                       \
+        if (PREFETCH == 1 || (PREFETCH == 2 && (x & 31) == 0)) {                            \
+          __builtin_prefetch(p + kRowBytes, 0, 3);                                          \
+          __builtin_prefetch(p + kRowBytes + 208, 0, 3);                                    \
+          __builtin_prefetch(p + kRowBytes + 416, 0, 3);                                    \
+        }                                                                                   \
+        const unsigned y = p[0], cr = p[208], cb = p[416];                                  \
+        out[x] = g_table[(y ^ (cr >> 1) ^ (cb >> 2)) & 63u];                                \
+        ++p;                                                                                \
+      }                                                                                     \
+    }                                                                                       \
+    return g_labels[5];                                                                     \
+  }
+AIBO_PF_ROWS_KERNEL(pf_gcc_rows_plain, 0)
+AIBO_PF_ROWS_KERNEL(pf_gcc_rows_prefetch, 1)
+AIBO_PF_ROWS_KERNEL(pf_gcc_rows_every32, 2)
+
 // The pointer runs 256 bytes (8 lines) ahead of the line it reads.
 extern "C" __attribute__((noinline, used)) std::uint32_t pf_ahead_neg(const std::uint8_t* p,
                                                                       const std::uint8_t* e) {
@@ -169,6 +208,7 @@ int main() {
   const Kernel kernels[] = {pf_none, pf_ahead_after, pf_ahead_before, pf_ahead_neg, pf_late,
                             pf_unanchored};
   for (std::size_t i = 0; i < kBytes; ++i) g_src[i] = static_cast<std::uint8_t>(i * 7u);
+  for (std::size_t i = 0; i < sizeof g_table; ++i) g_table[i] = static_cast<std::uint8_t>(i);
   std::uint32_t first = 0;
   int errors = 0;
   for (std::size_t k = 0; k < sizeof kernels / sizeof kernels[0]; ++k) {
@@ -192,6 +232,17 @@ int main() {
     }
   }
   static_assert(sizeof g_bands <= sizeof g_src, "the bands' DMA source");
+  const Kernel row_kernels[] = {pf_gcc_rows_plain, pf_gcc_rows_prefetch, pf_gcc_rows_every32};
+  std::uint32_t row_first = 0;
+  for (std::size_t k = 0; k < sizeof row_kernels / sizeof row_kernels[0]; ++k) {
+    for (int run = 0; run < 2; ++run) {
+      aibo_budget_frame_mark();
+      aibo_budget_dma_frame(g_buf, g_src, kBytes);
+      const std::uint32_t s = row_kernels[k](g_buf, nullptr);
+      if (k == 0 && run == 0) row_first = s;
+      if (s != row_first) ++errors;
+    }
+  }
   aibo_budget_frame_mark();
   if (errors) std::fprintf(stderr, "prefetch_workload: kernels disagree\n");
   return errors == 0 ? 0 : 1;
