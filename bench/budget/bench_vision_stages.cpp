@@ -22,7 +22,9 @@ bb::StageData& vision_data() {
     d.label = data.source + " frames, DefaultCube";
     d.ok = bt::import_cube(bt::tmap_file_from_cells(data.table), bt::kTekkotsuCol, *d.cube) ==
            aibo::vision::TmapStatus::kOk;
-    for (const auto& f : data.frames) d.ok = bb::add_frame(d, bt::to_openr(f), bt::kBudgetPose) && d.ok;
+    for (const auto& f : data.frames) {
+      d.ok = bb::add_frame(d, bt::to_openr(f), bt::kBudgetPose) && d.ok;
+    }
     return d;
   }();
   return v;
@@ -41,13 +43,17 @@ void BM_VisionSegmentAndEncode(benchmark::State& st) {
 }
 BENCHMARK(BM_VisionSegmentAndEncode);
 
-void BM_VisionRegions(benchmark::State& st) { bb::run_stage(st, vision_data(), bb::Stage::kRegions); }
+void BM_VisionRegions(benchmark::State& st) {
+  bb::run_stage(st, vision_data(), bb::Stage::kRegions);
+}
 BENCHMARK(BM_VisionRegions);
 
 void BM_VisionPose(benchmark::State& st) { bb::run_stage(st, vision_data(), bb::Stage::kPose); }
 BENCHMARK(BM_VisionPose);
 
-void BM_VisionObjects(benchmark::State& st) { bb::run_stage(st, vision_data(), bb::Stage::kObjects); }
+void BM_VisionObjects(benchmark::State& st) {
+  bb::run_stage(st, vision_data(), bb::Stage::kObjects);
+}
 BENCHMARK(BM_VisionObjects);
 
 void BM_VisionLines(benchmark::State& st) { bb::run_stage(st, vision_data(), bb::Stage::kLines); }

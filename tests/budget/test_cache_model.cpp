@@ -206,7 +206,8 @@ TEST(CachePrefetch, LatePrefetchCostsTheDemandMissItWasMeantToHide) {
 }
 
 TEST(CachePrefetch, ThresholdIsExact) {
-  for (std::uint64_t gap : {std::uint64_t{CM_PREF_TIMELY_INSNS} - 1, std::uint64_t{CM_PREF_TIMELY_INSNS}}) {
+  constexpr std::uint64_t kN = CM_PREF_TIMELY_INSNS;
+  for (std::uint64_t gap : {kN - 1, kN}) {
     auto h = make_rm7000();
     cm_counts n{};
     h->now = 500;

@@ -457,7 +457,8 @@ int cmd_report(const std::vector<std::string>& args) {
        << fmt(mean(total.l2_writebacks), 1) << ", \"prefs\": " << fmt(mean(total.prefs), 1)
        << ", \"pref_uncredited\": " << fmt(mean(total.pref_uncredited), 1)
        << ", \"pref_fills\": " << fmt(mean(total.pref_fills), 1) << ", \"pref_late\": "
-       << fmt(mean(total.pref_late), 1) << ", \"pref_stalled\": " << fmt(mean(total.pref_stalled), 1)
+       << fmt(mean(total.pref_late), 1) << ", \"pref_stalled\": "
+       << fmt(mean(total.pref_stalled), 1)
        << ", \"ms_low\": " << fmt(e.low_ms / nf, 4)
        << ", \"ms_central\": " << fmt(e.central_ms / nf, 4) << ", \"ms_high\": "
        << fmt(e.high_ms / nf, 4) << ", \"worst_frame_ms_high\": " << fmt(worst_high, 4) << "}"

@@ -93,7 +93,8 @@ inline constexpr std::array<CostParams, 3> kModels{kLow, kCentral, kHigh};
 
 inline double cycles(const Counts& c, const CostParams& p) {
   // Without a pref both prefetch terms are exactly 0: the figures are those of the plain model.
-  const std::uint64_t overlapped = c.pref_fills >= c.pref_stalled ? c.pref_fills - c.pref_stalled : 0;
+  const std::uint64_t overlapped =
+      c.pref_fills >= c.pref_stalled ? c.pref_fills - c.pref_stalled : 0;
   return static_cast<double>(c.insns) * p.cpi +
          static_cast<double>(c.l1i_misses + c.l1d_misses) * p.l2_hit_cycles +
          static_cast<double>(c.l2_misses) * p.memory_cycles +

@@ -315,7 +315,9 @@ static inline void cm_hier_prefetch(cm_hier* h, uint64_t addr, cm_counts* n) {
   } else {
     int busy = 1;
     for (s = 0; s < CM_MISS_SLOTS; ++s) {
-      if (h->slot[s] == 0u || h->now - (h->slot[s] - 1u) >= (uint64_t)CM_PREF_TIMELY_INSNS) busy = 0;
+      if (h->slot[s] == 0u || h->now - (h->slot[s] - 1u) >= (uint64_t)CM_PREF_TIMELY_INSNS) {
+        busy = 0;
+      }
       if (h->slot[s] < h->slot[oldest]) oldest = s;
     }
     h->slot[oldest] = h->now + 1u;

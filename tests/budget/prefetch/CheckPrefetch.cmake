@@ -17,7 +17,8 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "prefetch: stagemap failed")
 endif()
 string(REPLACE " " ";" qemu_cmd "${QEMU}")
-execute_process(COMMAND ${qemu_cmd} -plugin "${PLUGIN},map=${OUT}/stage-map.txt,out=${OUT}/counts.txt"
+execute_process(COMMAND ${qemu_cmd}
+  -plugin "${PLUGIN},map=${OUT}/stage-map.txt,out=${OUT}/counts.txt"
   "${BINARY}" RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "prefetch: the workload failed under qemu (${rc}): ${err}")
@@ -141,7 +142,8 @@ expect(pf_gcc_rows_every32 late 0 0)
 expect(pf_gcc_rows_every32 stalled 96 0)
 expect(pf_gcc_rows_every32 l2 20 4)
 
-execute_process(COMMAND "${TOOL}" report --counts "${OUT}/counts.txt" --md "${OUT}/prefetch-report.md"
+execute_process(COMMAND "${TOOL}" report --counts "${OUT}/counts.txt"
+  --md "${OUT}/prefetch-report.md"
   --json "${OUT}/prefetch-report.json" --title "Budget plugin: software-prefetch test kernels"
   RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
