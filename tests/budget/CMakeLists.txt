@@ -35,7 +35,7 @@ aibo_test(test_budget_vision_setup
   LIBS aibo_budget_vision_setup aibo_budget_frames)
 
 aibo_test(test_budget_models
-  SOURCES test_cache_model.cpp test_cost_model.cpp test_stage_rules.cpp)
+  SOURCES test_cache_model.cpp test_cost_model.cpp test_stage_rules.cpp test_mips_decode.cpp)
 target_include_directories(test_budget_models PRIVATE ${PROJECT_SOURCE_DIR}/tools/qemu_plugin
                            ${PROJECT_SOURCE_DIR}/tools/budget)
 
@@ -60,8 +60,15 @@ target_compile_options(budget_vision_workload PRIVATE -O2 -Wall -Wextra
 # The firmware pipeline on recorded simulator frames: host_sim renders the sequence and trains
 # the cube before the first frame marker (not counted), then process_frame() frame by frame.
 if(TARGET aibo_sim_firmware)
+  # The sequences (render + train), shared with the host benchmarks (bench/budget).
+  add_library(aibo_budget_sim_sequence STATIC workload/sim_sequence.cpp)
+  target_include_directories(aibo_budget_sim_sequence PUBLIC workload)
+  target_link_libraries(aibo_budget_sim_sequence PUBLIC aibo_sim_firmware aibo_sim_core
+                        aibo_fw_vision PRIVATE aibo_common_flags)
+  target_compile_options(aibo_budget_sim_sequence PRIVATE -O2 -Wall -Wextra
+                         $<$<BOOL:${AIBO_WERROR}>:-Werror>)
   add_executable(budget_sim_workload workload/sim_workload.cpp workload/budget_markers.cpp)
-  target_link_libraries(budget_sim_workload PRIVATE aibo_sim_firmware aibo_sim_core aibo_fw_vision
+  target_link_libraries(budget_sim_workload PRIVATE aibo_budget_sim_sequence aibo_fw_vision
                         aibo_common_flags)
   target_compile_options(budget_sim_workload PRIVATE -O2 -Wall -Wextra
                          $<$<BOOL:${AIBO_WERROR}>:-Werror>)
@@ -83,6 +90,23 @@ find_program(AIBO_QEMU_MIPSEL qemu-mipsel NO_CMAKE_FIND_ROOT_PATH)
 if(NOT AIBO_TARGET STREQUAL "ers7" OR NOT plugin OR NOT tool OR NOT AIBO_QEMU_MIPSEL)
   return()
 endif()
+
+# The software-prefetch model of the plugin, end to end: MIPS kernels with and without `pref`
+# (prefetch/prefetch_workload.cpp, inline MIPS assembly: ERS-7 build only) under qemu with the
+# plugin, each kernel's counts against its instruction schedule (prefetch/CheckPrefetch.cmake).
+add_executable(budget_prefetch_workload prefetch/prefetch_workload.cpp workload/budget_markers.cpp)
+target_include_directories(budget_prefetch_workload PRIVATE workload)
+target_link_libraries(budget_prefetch_workload PRIVATE aibo_common_flags)
+target_compile_options(budget_prefetch_workload PRIVATE -O2 -Wall -Wextra
+                       $<$<BOOL:${AIBO_WERROR}>:-Werror>)
+add_test(NAME budget_prefetch_model
+  COMMAND ${CMAKE_COMMAND} "-DQEMU=${AIBO_QEMU_MIPSEL} -L /usr/mipsel-linux-gnu"
+          -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_prefetch_workload>
+          -DTOOL=${tool} -DRULES=${CMAKE_CURRENT_SOURCE_DIR}/prefetch/prefetch.rules
+          -DOUT=${PROJECT_BINARY_DIR}/budget/prefetch
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/prefetch/CheckPrefetch.cmake)
+set_tests_properties(budget_prefetch_model PROPERTIES LABELS "${AIBO_TARGET};budget"
+                     DEPENDS test_budget_models)
 
 set(real ${PROJECT_SOURCE_DIR}/../shared/data/real/tekkotsu_ers7)
 set(pngs "")
@@ -218,6 +242,7 @@ if(TARGET budget_sim_workload)
         -DPLUGIN=${plugin} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:budget_sim_workload>
         -DRULES=${PROJECT_SOURCE_DIR}/tools/budget/stages.rules
         "-DWORKLOAD_ARGS=--scenario|${scenario}|--motion|${motion}|--frames|5" -DRECORD=ON
+        -DRECORD_DEPS=${PROJECT_SOURCE_DIR}/host_sim/scenarios/${scenario}.json
         -DSIZE=${AIBO_SIZE_TOOL} "-DSIZE_FILES=${size_files}")
     add_test(NAME budget_sim_${name}_run COMMAND ${CMAKE_COMMAND} ${sim_run} -P ${run_script})
     add_test(NAME budget_sim_${name}_gate_frame_cap
