@@ -64,7 +64,7 @@ if(TARGET aibo_sim_firmware)
   add_library(aibo_budget_sim_sequence STATIC workload/sim_sequence.cpp)
   target_include_directories(aibo_budget_sim_sequence PUBLIC workload)
   target_link_libraries(aibo_budget_sim_sequence PUBLIC aibo_sim_firmware aibo_sim_core
-                        aibo_fw_vision PRIVATE aibo_common_flags)
+                        aibo_fw_vision aibo_fw_behaviour PRIVATE aibo_common_flags)
   target_compile_options(aibo_budget_sim_sequence PRIVATE -O2 -Wall -Wextra
                          $<$<BOOL:${AIBO_WERROR}>:-Werror>)
   add_executable(budget_sim_workload workload/sim_workload.cpp workload/budget_markers.cpp)

@@ -5,6 +5,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "firmware/behaviour/robot_config.h"
 #include "hal/openr_image_layout.h"
 #include "host_sim/det_math.h"
 #include "host_sim/firmware_cube.h"
@@ -69,8 +70,7 @@ static_assert(std::is_trivially_copyable_v<vision::DefaultCube> &&
 
 vision::VisionParams sim_vision_params() {
   vision::VisionParams params;
-  params.camera.body_height_dmm = 950;
-  params.objects.ball_diameter_mm = 84;
+  behaviour::apply_config(behaviour::kSimLabConfig, &params);
   return params;
 }
 

@@ -12,7 +12,7 @@
 //  - walking: host_sim's scripted_motion() (walk forward at 180 mm/s turning slowly, head sweeping
 //    and looking down now and then).
 // The pose of a frame is the robot's head angles, body level (what the simulated robot's firmware
-// passes, host_sim/src/firmware_ball_chaser.cpp); sim_vision_params() are the ball chaser's.
+// passes, firmware/behaviour/vision_consumer.cpp, robot_config.h); sim_vision_params() are the ball chaser's.
 //
 // A recording (write/read_sim_recording) holds the cube and the frames as raw bytes in the
 // writing build's byte order: it is read back by the same build.
@@ -49,7 +49,7 @@ inline constexpr std::array<SimSequenceSpec, 3> kSimSequences{{
 inline constexpr int kSimFrames = 5;          // frames a sequence
 inline constexpr std::uint64_t kSimSeed = 1;  // simulator and training seed
 
-// The simulated robot's VisionParams (host_sim/src/firmware_ball_chaser.cpp).
+// The simulated robot's VisionParams (firmware/behaviour/vision_consumer.cpp, robot_config.h).
 aibo::vision::VisionParams sim_vision_params();
 
 // Loads `scenario` (a shipped scenario name or a world file path), trains *cube and renders n

@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // As the simulated robot's firmware (host_sim/src/firmware_ball_chaser.cpp).
+  // As the simulated robot's firmware (firmware/behaviour/vision_consumer.cpp, robot_config.h).
   const vision::VisionParams params = bt::sim_vision_params();
 
   int errors = 0;
