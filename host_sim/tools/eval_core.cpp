@@ -222,12 +222,20 @@ v::VisionParams params_for(const World& w) {
   v::VisionParams p;
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
+  bool goal_seen = false, robot_seen = false;
   for (const sim::Primitive& pr : w.primitives) {
     const sim::Object& o = w.objects[static_cast<std::size_t>(pr.object)];
     if (o.kind == sim::ObjectKind::kBall && pr.radius_mm > 0)
       p.objects.ball_diameter_mm = static_cast<std::int32_t>(std::lround(2 * pr.radius_mm));
-    if (o.kind == sim::ObjectKind::kGoal)
-      p.objects.goal_height_mm = static_cast<std::int32_t>(std::lround(o.top_mm - o.z_mm));
+    // Goals and robots: the top of their highest part (a goal's roof, a robot's head).
+    if (o.kind == sim::ObjectKind::kGoal || o.kind == sim::ObjectKind::kRobot) {
+      const bool goal = o.kind == sim::ObjectKind::kGoal;
+      std::int32_t& h = goal ? p.objects.goal_height_mm : p.objects.robot_height_mm;
+      bool& seen = goal ? goal_seen : robot_seen;
+      const auto top = static_cast<std::int32_t>(std::lround(pr.z_mm + pr.sz_mm));
+      h = seen ? std::max(h, top) : top;
+      seen = true;
+    }
     if (o.kind == sim::ObjectKind::kBeacon) {
       double lo = 1e9, hi = -1e9;
       for (const sim::Band& b : pr.bands) {
@@ -289,7 +297,8 @@ v::FrameStatus run_pipeline_timed(const SimFrame& f, const v::DefaultCube& cube,
     const v::CameraFrame cam = v::camera_frame(pose, p.camera);
     const v::Horizon hz = v::compute_horizon(cam, view.width);
     const auto t3 = clk::now();
-    v::recognise_objects(ws.regions, view.width, view.height, cam, hz, p.objects, *objects);
+    v::recognise_objects(ws.regions, view.width, view.height, cam, hz, p.objects, *objects,
+                         &ws.labels);
     const auto t4 = clk::now();
     v::detect_lines(ws.labels, cam, hz, p.lines, *lines);
     const auto t5 = clk::now();
@@ -594,6 +603,32 @@ std::string describe_box(const World& w, const GroundTruth& t, const Box& b) {
   return best;
 }
 
+// With AIBO_EVAL_OBJECTS_DEBUG naming a folder: original | segmented | ground-truth labels of a
+// frame with a missed object or a large distance error, as a PNG.
+void write_debug_sheet(const SimFrame& f, const std::vector<std::uint8_t>& seg, int frame_index) {
+  const char* env = std::getenv("AIBO_EVAL_OBJECTS_DEBUG");
+  const std::string dir = env != nullptr ? env : "";
+  if (dir.empty() || dir == "1") return;
+  sim::io::YcbcrImage img;
+  sim::io::openr_to_image(f.openr.data(), &img);
+  std::vector<std::uint8_t> orig, sg, tr;
+  sim::io::ycbcr_to_rgb(img, &orig);
+  sim::io::labels_to_rgb(seg, &sg);
+  sim::io::labels_to_rgb(f.truth.labels, &tr);
+  const int w = sim::kImageWidth, h = sim::kImageHeight;
+  std::vector<std::uint8_t> sheet(static_cast<std::size_t>(3 * w * h * 3));
+  for (int y = 0; y < h; ++y)
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<std::uint8_t>& src = k == 0 ? orig : k == 1 ? sg : tr;
+      std::copy_n(src.begin() + static_cast<std::ptrdiff_t>(y * w * 3), w * 3,
+                  sheet.begin() + static_cast<std::ptrdiff_t>((y * 3 * w + k * w) * 3));
+    }
+  std::string e;
+  sim::io::write_png_rgb(dir + "/" + (f.walking ? "walk" : "stand") + "_" +
+                             std::to_string(frame_index) + ".png",
+                         3 * w, h, sheet, &e);
+}
+
 }  // namespace
 
 void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws,
@@ -623,6 +658,22 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
     fp.type = ro[static_cast<std::size_t>(r)].type;
     fp.box = ro[static_cast<std::size_t>(r)].box;
     fp.under = describe_box(s.world, f.truth, fp.box);
+    if (std::getenv("AIBO_EVAL_OBJECTS_DEBUG") != nullptr) {
+      std::fprintf(stderr, "%s frame %d: false positive %s box (%d,%d)-(%d,%d)\n",
+                   f.walking ? "walking" : "standing", frame_index, object_type_name(fp.type),
+                   fp.box.x0, fp.box.y0, fp.box.x1, fp.box.y1);
+      const Box near{fp.box.x0 - 4, fp.box.y0 - 4, fp.box.x1 + 4, fp.box.y1 + 4};
+      for (int ri = 0; ri < ws.regions.count; ++ri) {
+        const v::Region& rg = ws.regions.regions[ri];
+        if (rg.label == v::label_index(v::Label::kWhite) ||
+            rg.label == v::label_index(v::Label::kGreen) ||
+            !boxes_intersect(near, Box{rg.x_min, rg.y_min, rg.x_max, rg.y_max}))
+          continue;
+        std::fprintf(stderr, "    region %d label %d box (%d,%d)-(%d,%d) px %d density %d/256\n",
+                     ri, rg.label, rg.x_min, rg.y_min, rg.x_max, rg.y_max, rg.pixels,
+                     rg.density_q8);
+      }
+    }
     c->false_positives.push_back(fp);
   }
   for (const ObjectMatch& m : os.matches) {
@@ -635,6 +686,15 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
     while (db > kPi) db -= 2 * kPi;
     while (db < -kPi) db += 2 * kPi;
     e.bearing_abs_deg.push_back(std::fabs(db) * 180.0 / kPi);
+    if (std::getenv("AIBO_EVAL_OBJECTS_DEBUG") != nullptr)
+      std::fprintf(stderr, "%s frame %d: %s truth %.0f mm %.1f deg, reported %.0f mm %.1f deg, "
+                   "box (%d,%d)-(%d,%d) truth box (%d,%d)-(%d,%d)\n",
+                   f.walking ? "walking" : "standing", frame_index, object_type_name(t.type),
+                   t.distance_mm, t.bearing_rad * 180.0 / kPi, r.distance_mm,
+                   r.bearing_rad * 180.0 / kPi, r.box.x0, r.box.y0, r.box.x1, r.box.y1, t.box.x0,
+                   t.box.y0, t.box.x1, t.box.y1);
+    if (t.distance_mm > 0 && std::fabs(r.distance_mm - t.distance_mm) > 0.5 * t.distance_mm)
+      write_debug_sheet(f, seg, frame_index);
   }
   // Why each visible object was missed: its colour pixels segmented right, or not.
   for (std::size_t i = 0; i < to.size(); ++i) {
@@ -657,6 +717,30 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
       }
     const int cause = all > 0 && 2 * right >= all ? kMissRecognition : kMissSegmentation;
     ++c->miss_cause[static_cast<std::size_t>(t.type)][static_cast<std::size_t>(cause)];
+    std::ostringstream o;
+    o << "frame " << frame_index << ": " << object_type_name(t.type) << " at "
+      << std::lround(t.distance_mm) << " mm, box (" << t.box.x0 << "," << t.box.y0 << ")-("
+      << t.box.x1 << "," << t.box.y1 << "), " << t.coloured_px << " coloured px, "
+      << (all > 0 ? 100 * right / all : 0) << " % segmented right ("
+      << (cause == kMissRecognition ? "recognition" : "segmentation") << ")";
+    c->object_miss_notes.push_back(o.str());
+    if (std::getenv("AIBO_EVAL_OBJECTS_DEBUG") != nullptr) {  // the regions over a miss
+      std::fprintf(stderr, "%s %s\n", f.walking ? "walking" : "standing", o.str().c_str());
+      for (int ri = 0; ri < ws.regions.count; ++ri) {
+        const v::Region& rg = ws.regions.regions[ri];
+        if (rg.pixels < 4 || rg.label == v::label_index(v::Label::kWhite) ||
+            rg.label == v::label_index(v::Label::kGreen) ||
+            !boxes_intersect(t.box, Box{rg.x_min, rg.y_min, rg.x_max, rg.y_max}))
+          continue;
+        std::fprintf(stderr, "    region %d label %d box (%d,%d)-(%d,%d) px %d density %d/256\n",
+                     ri, rg.label, rg.x_min, rg.y_min, rg.x_max, rg.y_max, rg.pixels,
+                     rg.density_q8);
+      }
+      for (const ReportedObject& r : ro)
+        std::fprintf(stderr, "    reported %s box (%d,%d)-(%d,%d)\n", object_type_name(r.type),
+                     r.box.x0, r.box.y0, r.box.x1, r.box.y1);
+      write_debug_sheet(f, seg, frame_index);
+    }
   }
 
   std::vector<TruthLinePiece> pieces;
@@ -837,6 +921,8 @@ void print_condition(const char* name, const ConditionStats& c, std::FILE* f) {
                  object_type_name(fp.type), fp.box.x0, fp.box.y0, fp.box.x1, fp.box.y1,
                  fp.under.c_str());
   }
+  for (std::size_t i = 0; i < c.object_miss_notes.size() && i < 8; ++i)
+    std::fprintf(f, "    missed: %s\n", c.object_miss_notes[i].c_str());
   const LineScore& l = c.lines;
   std::fprintf(f, "  lines: detected %s, reported %d, false positives %d (in %d frames)\n",
                rate(l.detected, l.detectable).c_str(), l.reported, l.false_pos,

@@ -133,6 +133,7 @@ struct ConditionStats {
   std::array<ObjectErrors, kObjectTypes> errors;
   int frames_with_false_pos = 0;
   std::vector<FalsePositive> false_positives;
+  std::vector<std::string> object_miss_notes;  // one per missed visible object
   LineScore lines;  // summed
   std::array<int, kLineMissCauses> line_miss{};
   int line_frames_with_false_pos = 0;

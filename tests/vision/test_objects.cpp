@@ -29,16 +29,35 @@ struct Scene {
             y < 160)
           img->px[y][x] = label_index(l);
   }
-  ObjectList recognise(std::int32_t tilt = kTilt10Down) {
+  ObjectList recognise(std::int32_t tilt = kTilt10Down, std::int32_t nod = 0) {
+    return recognise_pose(CameraPose{tilt, 0, nod, 0, 0});
+  }
+  ObjectList recognise_pose(const CameraPose& pose) {
     encode_runs(*img, kObjectLabels, *runs);
     form_regions(*runs, 0, *regions);
-    const CameraFrame cam = camera_frame(CameraPose{tilt, 0, 0, 0, 0}, CameraModel{});
+    const CameraFrame cam = camera_frame(pose, CameraModel{});
     const Horizon hz = compute_horizon(cam, 208);
     ObjectList out{};
-    AIBO_EXPECT_NO_ALLOC(recognise_objects(*regions, 208, 160, cam, hz, ObjectParams{}, out));
+    AIBO_EXPECT_NO_ALLOC(
+        recognise_objects(*regions, 208, 160, cam, hz, ObjectParams{}, out, img.get()));
     return out;
   }
 };
+
+// The horizon's row at the image centre and the camera's height (mm) for a head tilt.
+int horizon_row(std::int32_t tilt = kTilt10Down) {
+  const Horizon hz = compute_horizon(camera_frame(CameraPose{tilt, 0, 0, 0, 0}, CameraModel{}), 208);
+  return (hz.v_at_left_q4 + hz.v_at_right_q4) / 32;
+}
+double camera_height_mm(std::int32_t tilt = kTilt10Down) {
+  return camera_frame(CameraPose{tilt, 0, 0, 0, 0}, CameraModel{}).pos_dmm[2] / 10.0;
+}
+
+int count(const ObjectList& l, ObjectType t) {
+  int n = 0;
+  for (int i = 0; i < l.count; ++i) n += l.objects[i].type == t ? 1 : 0;
+  return n;
+}
 
 const VisionObject* find(const ObjectList& l, ObjectType t) {
   for (int i = 0; i < l.count; ++i)
@@ -97,7 +116,64 @@ TEST(Objects, AspectConformityGivesTheProbability) {
   const ObjectList l = s.recognise();
   const VisionObject* b = find(l, ObjectType::kBeaconBlueOverPink);
   ASSERT_NE(b, nullptr);
-  EXPECT_EQ(b->probability_q15, 24576);  // 0.75
+  // Each extent is uncertain by one pixel: the aspect nearest 2.0 that 16 x 24 allows is 25 / 15 =
+  // 1.67 (426 in Q8) -> 0.83, not the paper's 0.75 for an exact 1.5.
+  EXPECT_EQ(b->probability_q15, conformity_q15(25 * 256 / 15, 512));
+  // A large beacon, where the pixel matters little: 60 x 90 -> 91 / 59 = 1.54 -> 0.77.
+  Scene big;
+  big.box(100, 10, 159, 54, Label::kBlue);
+  big.box(100, 55, 159, 99, Label::kPink);
+  const ObjectList bb_list = big.recognise();
+  const VisionObject* bb = find(bb_list, ObjectType::kBeaconBlueOverPink);
+  ASSERT_NE(bb, nullptr);
+  EXPECT_EQ(bb->probability_q15, conformity_q15(91 * 256 / 59, 512));
+}
+
+TEST(Objects, SmallBeaconWithinAPixelOfItsShapeConforms) {
+  // 4 x 12: aspect 3.0, but each extent may be a pixel off: the nearest aspect to 2.0 that the
+  // box allows is 11 / 5 = 2.2 (563 in Q8). Density 1.
+  Scene s;
+  s.box(60, 20, 63, 25, Label::kPink);
+  s.box(60, 26, 63, 31, Label::kYellow);
+  const ObjectList b_list = s.recognise();
+  const VisionObject* b = find(b_list, ObjectType::kBeaconPinkOverYellow);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->probability_q15, conformity_q15(11 * 256 / 5, 512));
+  // Band widths 4 and 6 differ by two measurement tolerances only: they conform fully (aspect
+  // 12 / 6 = 2.0).
+  Scene w;
+  w.box(60, 20, 63, 25, Label::kPink);
+  w.box(59, 26, 64, 31, Label::kYellow);
+  const ObjectList bw_list = w.recognise();
+  const VisionObject* bw = find(bw_list, ObjectType::kBeaconPinkOverYellow);
+  ASSERT_NE(bw, nullptr);
+  EXPECT_EQ(bw->probability_q15, 32768);
+  // 4 and 8: 5 / 7 after the tolerance (the aspect 12 / 8 is within a pixel of 2.0: 13 / 7 ...).
+  Scene w8;
+  w8.box(60, 20, 63, 25, Label::kPink);
+  w8.box(58, 26, 65, 31, Label::kYellow);
+  const ObjectList b8_list = w8.recognise();
+  const VisionObject* b8 = find(b8_list, ObjectType::kBeaconPinkOverYellow);
+  ASSERT_NE(b8, nullptr);
+  EXPECT_LT(b8->probability_q15, conformity_q15(5, 7) + 1);
+}
+
+TEST(Objects, CurvedBoundaryOfAWideBandCutByTheBorder) {
+  // The top band is cut by the image's top border to 8 rows; the bottom band's top curves up by
+  // 6 rows in the middle (the boundary circle seen from below). Wide bands (40 px) allow 40 / 8 =
+  // 5 rows of curvature on top of max(3, 8 / 3): 8 >= 6, accepted.
+  auto paint = [](Scene& s, int x0, int w) {
+    s.box(x0, 0, x0 + w - 1, 7, Label::kBlue);
+    s.box(x0, 8, x0 + w - 1, 60, Label::kPink);
+    s.box(x0 + w / 4, 2, x0 + w - 1 - w / 4, 7, Label::kPink);
+  };
+  Scene wide;
+  paint(wide, 80, 40);
+  EXPECT_NE(find(wide.recognise(), ObjectType::kBeaconBlueOverPink), nullptr);
+  // Narrow bands (16 px): 3 + 2 = 5 < 6 rows: two unrelated regions.
+  Scene narrow;
+  paint(narrow, 80, 16);
+  EXPECT_EQ(find(narrow.recognise(), ObjectType::kBeaconBlueOverPink), nullptr);
 }
 
 TEST(Objects, HorizonAndShapeConstraintsRejectSpuriousRegions) {
@@ -113,6 +189,158 @@ TEST(Objects, HorizonAndShapeConstraintsRejectSpuriousRegions) {
   Scene s2;
   s2.disc(100, 15, 8, Label::kOrange);
   EXPECT_NE(find(s2.recognise(-700000), ObjectType::kBall), nullptr);
+}
+
+TEST(Objects, TheHorizonCrossesAGoalAtCameraHeightOverGoalHeight) {
+  // Head level: camera ~250 mm high, goal 320 mm: about three quarters of a goal lies below the
+  // horizon, whatever its distance. 60 px tall, the horizon's 8 px tolerance matters little.
+  const int hz = horizon_row(0);
+  const int below = static_cast<int>(60 * camera_height_mm(0) / 320.0 + 0.5);
+  Scene right;
+  right.box(40, hz - (60 - below), 159, hz + below - 1, Label::kBlue);  // 120 x 60
+  const ObjectList rl = right.recognise(0);
+  const VisionObject* g = find(rl, ObjectType::kGoalBlue);
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->probability_q15, 32768);
+  // The same box ending at the horizon: on the floor, but all of it above the camera - a wall or
+  // a box, not a goal.
+  Scene wrong;
+  wrong.box(40, hz - 60, 159, hz - 1, Label::kBlue);
+  EXPECT_EQ(find(wrong.recognise(0), ObjectType::kGoalBlue), nullptr);
+  // Cut by the image's top border, a goal may reach higher than seen: a larger share below than
+  // expected conforms (looking down 20 degrees: 60 of 60 + hz rows below), a smaller does not.
+  const int hz_down = horizon_row(-350000);
+  ASSERT_GT(hz_down, 2);
+  ASSERT_LT(hz_down, 15);
+  Scene cut;
+  cut.box(40, 0, 159, hz_down + 59, Label::kBlue);
+  const ObjectList cl = cut.recognise(-350000);
+  EXPECT_NE(find(cl, ObjectType::kGoalBlue), nullptr);
+  Scene cut_high;
+  cut_high.box(40, 0, 159, hz + 10, Label::kBlue);
+  EXPECT_EQ(find(cut_high.recognise(0), ObjectType::kGoalBlue), nullptr);
+}
+
+TEST(Objects, AGoalColouredBandStackedWithPinkIsNoGoal) {
+  const int hz = horizon_row();
+  const int below = static_cast<int>(20 * camera_height_mm() / 320.0 + 0.5);
+  auto blue = [&](Scene& s) { s.box(90, hz - (20 - below), 109, hz + below - 1, Label::kBlue); };
+  Scene alone;
+  blue(alone);
+  const ObjectList al = alone.recognise();
+  ASSERT_NE(find(al, ObjectType::kGoalBlue), nullptr);  // 20 x 20, split right: a goal
+  // With a pink band half as wide on top: widths 10 / 20 and aspect 30 / 20 conform too little
+  // for a beacon (0.58 * 0.82 < 0.5), but pink is only on beacons: no goal either.
+  Scene stacked;
+  blue(stacked);
+  stacked.box(95, hz - (20 - below) - 10, 104, hz - (20 - below) - 1, Label::kPink);
+  const ObjectList sl = stacked.recognise();
+  EXPECT_EQ(find(sl, ObjectType::kGoalBlue), nullptr);
+  EXPECT_EQ(find(sl, ObjectType::kBeaconPinkOverBlue), nullptr);
+}
+
+TEST(Objects, AGoalColouredBandOnAWhitePoleIsNoGoal) {
+  // A beacon's bottom band whose top band is out of view stands on the beacon's white pole; a
+  // goal on the carpet, perhaps on a 25 mm line.
+  const int hz = horizon_row();
+  const int below = static_cast<int>(24 * camera_height_mm() / 320.0 + 0.5);
+  const int y0 = hz - (24 - below), y1 = hz + below - 1;
+  auto goal = [&](Scene& s) { s.box(40, y0, 99, y1, Label::kBlue); };
+  Scene pole;
+  goal(pole);
+  pole.box(40, y1 + 1, 99, std::min(159, y1 + 48), Label::kWhite);
+  EXPECT_EQ(find(pole.recognise(), ObjectType::kGoalBlue), nullptr);
+  Scene carpet;
+  goal(carpet);
+  carpet.box(0, y1 + 1, 207, 159, Label::kGreen);
+  carpet.box(0, y1 + 1, 207, y1 + 3, Label::kWhite);  // the goal line under its mouth
+  EXPECT_NE(find(carpet.recognise(), ObjectType::kGoalBlue), nullptr);
+}
+
+TEST(Objects, AGoalBehindARobotIsAssembledFromItsPieces) {
+  const int hz = horizon_row();
+  Scene s;
+  s.box(40, hz - 6, 99, hz + 17, Label::kBlue);    // goal 60 x 24
+  s.box(60, hz - 10, 79, hz + 25, Label::kRed);     // a robot in front of its middle
+  const ObjectList l = s.recognise();
+  const VisionObject* g = find(l, ObjectType::kGoalBlue);
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->x_min, 40);
+  EXPECT_EQ(g->x_max, 99);
+  // The robot's 480 pixels inside the goal's box count as hidden goal: density 1.
+  EXPECT_EQ(g->probability_q15, 32768);
+  EXPECT_GT(g->distance_mm, 1000);
+  EXPECT_NE(find(l, ObjectType::kRobotRed), nullptr);
+  // Without the robot the gap is empty floor: two separate pieces, the larger reported alone.
+  Scene gap;
+  gap.box(40, hz - 6, 59, hz + 17, Label::kBlue);
+  gap.box(80, hz - 6, 99, hz + 17, Label::kBlue);
+  const ObjectList gl = gap.recognise();
+  const VisionObject* g2 = find(gl, ObjectType::kGoalBlue);
+  ASSERT_NE(g2, nullptr);
+  EXPECT_EQ(g2->x_max - g2->x_min, 19);
+}
+
+TEST(Objects, ARobotStandsOnTheFloorButMayReachAboveTheHorizon) {
+  // Chin up 0.35 rad: the horizon near the image's bottom.
+  const std::int32_t nod = 350000;
+  Scene near;  // its feet below the image, its body above the horizon: a robot close by
+  near.box(50, 60, 150, 159, Label::kRed);
+  const ObjectList nl = near.recognise(0, nod);
+  const VisionObject* r = find(nl, ObjectType::kRobotRed);
+  ASSERT_NE(r, nullptr);
+  EXPECT_GT(r->distance_mm, 0);
+  EXPECT_LT(r->distance_mm, 3000);
+  Scene floating;  // the same patch ending above the horizon: not standing on the floor
+  floating.box(50, 60, 150, 110, Label::kRed);
+  EXPECT_EQ(find(floating.recognise(0, nod), ObjectType::kRobotRed), nullptr);
+}
+
+TEST(Objects, ARobotsPiecesInsideItsBoxAreOneRobot) {
+  Scene s;
+  s.box(50, 80, 109, 119, Label::kRed);
+  s.box(60, 90, 99, 109, Label::kUnknown);  // a hole
+  s.box(70, 95, 75, 100, Label::kRed);      // a 36-pixel piece inside it
+  const ObjectList l = s.recognise();
+  EXPECT_EQ(count(l, ObjectType::kRobotRed), 1);
+  // Beside it, the same piece is a second robot.
+  Scene two;
+  two.box(50, 80, 109, 119, Label::kRed);
+  two.box(140, 95, 145, 100, Label::kRed);
+  EXPECT_EQ(count(two.recognise(), ObjectType::kRobotRed), 2);
+}
+
+TEST(Objects, ABallCutByTheBorderIsPlacedAtItsDiscsCentre) {
+  Scene s;
+  s.disc(4, 120, 10, Label::kOrange);  // 15 of its 21 columns in view
+  const ObjectList l = s.recognise();
+  const VisionObject* b = find(l, ObjectType::kBall);
+  ASSERT_NE(b, nullptr);
+  // The disc is 21 px across (its uncut height), so its centre lies 10.5 px left of its right
+  // edge (x 14.5, pixel centres at whole coordinates): u = 4 px, v = 120 px, where it was drawn.
+  // That ray meets the plane 40 mm (the default ball's radius) above the floor at:
+  const CameraFrame cam = camera_frame(CameraPose{kTilt10Down, 0, 0, 0, 0}, CameraModel{});
+  std::int32_t d[3];
+  pixel_ray(cam, 4 * 16, 120 * 16, d);
+  const double t = (400.0 - cam.pos_dmm[2]) / d[2];
+  const double x = (cam.pos_dmm[0] + t * d[0]) / 10.0, y = (cam.pos_dmm[1] + t * d[1]) / 10.0;
+  EXPECT_NEAR(b->x_mm, x, 3);
+  EXPECT_NEAR(b->y_mm, y, 3);
+}
+
+TEST(Objects, OnlyTheLargestCandidatesOfAColourAreConsidered) {
+  // kMaxCandidatesPerColour larger orange blobs above the horizon (rejected as balls) push a
+  // smaller, real ball out of the orange bin; one fewer leaves room for it.
+  auto scene = [](Scene& s, int decoys) {
+    for (int i = 0; i < decoys; ++i) s.box(4 + 25 * i, 4, 4 + 25 * i + 12, 16, Label::kOrange);
+    s.disc(100, 120, 5, Label::kOrange);
+  };
+  Scene full;
+  scene(full, kMaxCandidatesPerColour);
+  EXPECT_EQ(find(full.recognise(), ObjectType::kBall), nullptr);
+  Scene room;
+  scene(room, kMaxCandidatesPerColour - 1);
+  EXPECT_NE(find(room.recognise(), ObjectType::kBall), nullptr);
 }
 
 TEST(Objects, NoiseOnlyFramesGiveNothingAndWorkStaysBounded) {

@@ -6,74 +6,236 @@ namespace aibo::vision {
 
 namespace {
 
+constexpr std::uint16_t kFull = 32768;  // conformity / probability 1.0, Q15
+
+// The object colours, each with its bin of candidate regions.
+enum Bin : int { kBinOrange = 0, kBinPink, kBinYellow, kBinBlue, kBinRed, kBinDark, kBins };
+// Label index -> bin (-1: not an object colour). Label order: colour_label.h.
+constexpr std::int8_t kBinOfLabel[kLabelCount] = {-1,        kBinPink, kBinYellow, kBinBlue, kBinOrange,
+                                                  kBinRed,   kBinDark, -1,         -1};
+static_assert(kBinOfLabel[label_index(Label::kPink)] == kBinPink, "label order");
+static_assert(kBinOfLabel[label_index(Label::kOrange)] == kBinOrange, "label order");
+static_assert(kBinOfLabel[label_index(Label::kDarkBlue)] == kBinDark, "label order");
+
+// Farther than any field's diagonal (the paper's 4 m x 6 m field, corridors): a ray that meets the
+// floor or an object's height only beyond this is taken as not meeting it.
+constexpr std::int32_t kMaxRangeMm = 20000;
+// A point of known height fixes the distance only when it lies far enough above or below the
+// camera: a 1-pixel error moves the estimate by d^2 / (f * dz); below 30 mm that exceeds 60 %
+// at 2 m.
+constexpr std::int32_t kMinHeightDifferenceMm = 30;
+
 struct Candidates {
   std::uint16_t idx[kMaxCandidatesPerColour];
+  bool beacon_band[kMaxCandidatesPerColour];  // used by a beacon, or stacked with pink
   int n;
 };
 
-// The largest regions of each label with at least min_pixels (ties: lower index first).
-void collect(const RegionList& rl, Label label, std::uint16_t min_pixels, Candidates& c) {
-  c.n = 0;
-  for (std::uint32_t i = 0; i < rl.count; ++i) {
-    const Region& r = rl.regions[i];
-    if (r.label != label_index(label) || r.pixels < min_pixels) continue;
-    int pos = c.n;
-    while (pos > 0 && rl.regions[c.idx[pos - 1]].pixels < r.pixels) --pos;
-    if (pos >= kMaxCandidatesPerColour) continue;
-    const int last = c.n < kMaxCandidatesPerColour ? c.n : kMaxCandidatesPerColour - 1;
-    for (int k = last; k > pos; --k) c.idx[k] = c.idx[k - 1];
-    c.idx[pos] = static_cast<std::uint16_t>(i);
-    if (c.n < kMaxCandidatesPerColour) ++c.n;
+struct Box {
+  std::int32_t x0, y0, x1, y1;  // inclusive
+  std::int32_t w() const { return x1 - x0 + 1; }
+  std::int32_t h() const { return y1 - y0 + 1; }
+};
+Box box_of(const Region& r) { return Box{r.x_min, r.y_min, r.x_max, r.y_max}; }
+
+// Edges whose extent the image does not show: cut by the border or hidden behind an occluder.
+struct Open {
+  bool left, top, right, bottom;
+  bool any() const { return left || top || right || bottom; }
+  bool sides() const { return left || right; }
+};
+// Within kExtentTolerancePx of the border: the blur can leave the last row or column unlabelled.
+Open cut_by_border(const Box& b, std::int32_t w, std::int32_t h) {
+  const std::int32_t t = kExtentTolerancePx;
+  return Open{b.x0 <= t, b.y0 <= t, b.x1 >= w - 1 - t, b.y1 >= h - 1 - t};
+}
+
+bool overlap_x(const Box& a, const Box& b) { return a.x0 <= b.x1 && b.x0 <= a.x1; }
+bool overlap_y(const Box& a, const Box& b) { return a.y0 <= b.y1 && b.y0 <= a.y1; }
+std::int32_t intersection_area(const Box& a, const Box& b) {
+  const std::int32_t w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0) + 1;
+  const std::int32_t h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0) + 1;
+  return w > 0 && h > 0 ? w * h : 0;
+}
+
+// Keeps the kMaxCandidatesPerColour largest regions (ties: lower index first).
+void insert(const RegionList& rl, Candidates& c, std::uint16_t i) {
+  const std::uint16_t px = rl.regions[i].pixels;
+  int pos = c.n;
+  while (pos > 0 && rl.regions[c.idx[pos - 1]].pixels < px) --pos;
+  if (pos >= kMaxCandidatesPerColour) return;
+  const int last = c.n < kMaxCandidatesPerColour ? c.n : kMaxCandidatesPerColour - 1;
+  for (int k = last; k > pos; --k) c.idx[k] = c.idx[k - 1];
+  c.idx[pos] = i;
+  if (c.n < kMaxCandidatesPerColour) ++c.n;
+}
+
+// The one pass over the regions: each object-colour region of at least its colour's minimum size
+// goes into its bin.
+void bin_regions(const RegionList& rl, const ObjectParams& p, Candidates (&bins)[kBins]) {
+  const std::uint16_t min_px[kBins] = {p.min_ball_pixels,        p.min_beacon_part_pixels,
+                                       p.min_beacon_part_pixels, p.min_beacon_part_pixels,
+                                       p.min_robot_pixels,       p.min_robot_pixels};
+  for (Candidates& c : bins) {
+    c.n = 0;
+    for (bool& b : c.beacon_band) b = false;
   }
-}
-
-std::uint32_t width_of(const Region& r) {
-  return static_cast<std::uint32_t>(r.x_max - r.x_min) + 1u;
-}
-std::uint32_t height_of(const Region& r) {
-  return static_cast<std::uint32_t>(r.y_max - r.y_min) + 1u;
-}
-
-bool touches_border(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1,
-                    std::int32_t w, std::int32_t h) {
-  return x0 <= 0 || y0 <= 0 || x1 >= w - 1 || y1 >= h - 1;
+  const std::uint32_t n = rl.count < kMaxRegions ? rl.count : static_cast<std::uint32_t>(kMaxRegions);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Region& r = rl.regions[i];
+    if (r.label >= kLabelCount) continue;
+    const int b = kBinOfLabel[r.label];
+    if (b < 0 || r.pixels < min_px[b]) continue;
+    insert(rl, bins[b], static_cast<std::uint16_t>(i));
+  }
 }
 
 std::uint16_t mul_p(std::uint32_t a, std::uint32_t b) {
   return static_cast<std::uint16_t>((a * b + 16384u) >> 15);
 }
 
-// Density conforms fully at or above the expected value.
-std::uint16_t density_conf(std::uint32_t observed_q8, std::uint32_t expected_q8) {
-  return observed_q8 >= expected_q8 ? 32768 : conformity_q15(observed_q8, expected_q8);
+// Conformity of the ratio num / den of two measured extents to the expected range [lo, hi] (Q8),
+// each extent uncertain by tol (same unit as num and den).
+std::uint16_t ratio_conf(std::int32_t num, std::int32_t den, std::int32_t tol, std::uint32_t lo_q8,
+                         std::uint32_t hi_q8) {
+  if (den <= 0) return 0;
+  const std::int64_t n_lo = num > tol ? num - tol : 0;
+  const std::int64_t n_hi = static_cast<std::int64_t>(num < 0 ? 0 : num) + tol;
+  const std::int64_t d_lo = den > tol ? den - tol : 1;
+  const std::int64_t d_hi = static_cast<std::int64_t>(den) + tol;
+  const std::int64_t r_lo = n_lo * 256 / d_hi, r_hi = n_hi * 256 / d_lo;
+  const auto u32 = [](std::int64_t v) {
+    return static_cast<std::uint32_t>(v > 0x7fffffff ? 0x7fffffff : v);
+  };
+  if (r_hi < lo_q8) return conformity_q15(u32(r_hi), lo_q8);
+  if (r_lo > hi_q8) return conformity_q15(u32(r_lo), hi_q8);
+  return kFull;
 }
 
-std::uint32_t aspect_q8(std::uint32_t h, std::uint32_t w) { return (h * 256u + w / 2u) / w; }
+// Two extents that should be equal (beacon band widths), each uncertain by kExtentTolerancePx.
+std::uint16_t equal_conf(std::int32_t a, std::int32_t b) {
+  const std::int32_t lo = std::min(a, b) + kExtentTolerancePx;
+  const std::int32_t hi = std::max(a, b) - kExtentTolerancePx;
+  if (lo >= hi) return kFull;
+  return conformity_q15(static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(hi));
+}
 
-void place(const CameraFrame& cam, VisionObject& o, std::int32_t x_mm, std::int32_t y_mm) {
+// Density of pixels in a box whose extents are measured kExtentTolerancePx too large at most;
+// conforms fully at or above the expected value.
+std::uint16_t density_conf(std::uint32_t pixels, const Box& b, std::uint32_t expected_q8) {
+  const std::int64_t w = b.w() > kExtentTolerancePx ? b.w() - kExtentTolerancePx : 1;
+  const std::int64_t h = b.h() > kExtentTolerancePx ? b.h() - kExtentTolerancePx : 1;
+  const std::int64_t d = static_cast<std::int64_t>(pixels) * 256 / (w * h);
+  if (d >= expected_q8) return kFull;
+  return conformity_q15(static_cast<std::uint32_t>(d), expected_q8);
+}
+
+// Where the ray through pixel (u, v) meets the horizontal plane z = z_mm, ground frame mm; false
+// if it does not within kMaxRangeMm, or if the plane lies too close to the camera's height.
+bool ray_to_height(const CameraFrame& cam, std::int32_t u_q4, std::int32_t v_q4, std::int32_t z_mm,
+                   std::int32_t* x_mm, std::int32_t* y_mm) {
+  const std::int64_t dz = static_cast<std::int64_t>(z_mm) * 10 - cam.pos_dmm[2];
+  if (dz < kMinHeightDifferenceMm * 10 && dz > -kMinHeightDifferenceMm * 10) return false;
+  std::int32_t d[3];
+  pixel_ray(cam, u_q4, v_q4, d);
+  if (d[2] == 0 || (d[2] > 0) != (dz > 0)) return false;
+  const std::int64_t gx = cam.pos_dmm[0] + div_round(dz * d[0], d[2]);
+  const std::int64_t gy = cam.pos_dmm[1] + div_round(dz * d[1], d[2]);
+  const std::int64_t lim = static_cast<std::int64_t>(kMaxRangeMm) * 10;
+  if (gx > lim || gx < -lim || gy > lim || gy < -lim) return false;
+  *x_mm = static_cast<std::int32_t>(div_round(gx, 10));
+  *y_mm = static_cast<std::int32_t>(div_round(gy, 10));
+  return true;
+}
+
+void place(VisionObject& o, std::int32_t x_mm, std::int32_t y_mm) {
   o.x_mm = x_mm;
   o.y_mm = y_mm;
   o.distance_mm = static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(
       static_cast<std::int64_t>(x_mm) * x_mm + static_cast<std::int64_t>(y_mm) * y_mm)));
   o.bearing_urad = atan2_urad(y_mm, x_mm);
-  (void)cam;
+}
+
+// Moves a floor point `extra_mm` farther along the horizontal line from the camera through it.
+void push_away(const CameraFrame& cam, std::int32_t extra_mm, std::int32_t* x_mm,
+               std::int32_t* y_mm) {
+  const std::int64_t dx = static_cast<std::int64_t>(*x_mm) * 10 - cam.pos_dmm[0];
+  const std::int64_t dy = static_cast<std::int64_t>(*y_mm) * 10 - cam.pos_dmm[1];
+  const std::int64_t len = isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy));
+  if (len <= 0) return;
+  *x_mm += static_cast<std::int32_t>(div_round(dx * extra_mm, len));
+  *y_mm += static_cast<std::int32_t>(div_round(dy * extra_mm, len));
 }
 
 VisionObject from_box(ObjectType t, std::uint16_t p, std::uint16_t r0, std::uint16_t r1,
-                      std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1,
-                      std::uint32_t cx_q4, std::uint32_t cy_q4) {
+                      const Box& b, std::uint32_t cx_q4, std::uint32_t cy_q4) {
   VisionObject o{};
   o.type = t;
   o.probability_q15 = p;
   o.region[0] = r0;
   o.region[1] = r1;
-  o.x_min = static_cast<std::uint8_t>(x0);
-  o.y_min = static_cast<std::uint8_t>(y0);
-  o.x_max = static_cast<std::uint8_t>(x1);
-  o.y_max = static_cast<std::uint8_t>(y1);
+  o.x_min = static_cast<std::uint8_t>(b.x0);
+  o.y_min = static_cast<std::uint8_t>(b.y0);
+  o.x_max = static_cast<std::uint8_t>(b.x1);
+  o.y_max = static_cast<std::uint8_t>(b.y1);
   o.centroid_x_q4 = static_cast<std::uint16_t>(cx_q4);
   o.centroid_y_q4 = static_cast<std::uint16_t>(cy_q4);
   return o;
+}
+
+// Conformity of where the horizon crosses an object standing on the floor: at the fraction
+// camera height / height_mm of its image height from the bottom. An open top means the object
+// reaches higher than seen (the true fraction is at most the observed one), an open bottom that it
+// reaches lower (at least the observed one).
+// The horizon itself is known to within horizon_tol_q4 (the pose's error), the extents to within
+// kExtentTolerancePx.
+std::uint16_t horizon_split_conf(const CameraFrame& cam, const Horizon& hz, std::int32_t width,
+                                 const Box& b, const Open& open, std::int32_t u_q4,
+                                 std::int32_t height_mm, std::int32_t horizon_tol_q4) {
+  if (!hz.valid || (open.top && open.bottom) || height_mm <= 0 || cam.pos_dmm[2] <= 0) return kFull;
+  const std::int32_t below_q4 = -height_above_horizon_q4(hz, width, u_q4, b.y1 * 16 + 8);
+  const std::int32_t total_q4 = b.h() * 16;
+  const std::int64_t expect = div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * 256,
+                                        static_cast<std::int64_t>(height_mm) * 10);
+  const std::uint32_t e = static_cast<std::uint32_t>(expect < 1 ? 1 : expect > 65535 ? 65535 : expect);
+  // ratio_conf widens both extents by one tolerance; the share below by the horizon's as well.
+  const std::int32_t tol = kExtentTolerancePx * 16;
+  const std::int32_t lo = below_q4 - horizon_tol_q4, hi = below_q4 + horizon_tol_q4;
+  auto conf = [&](std::uint32_t lo_q8, std::uint32_t hi_q8) {
+    return std::max(ratio_conf(lo, total_q4, tol, lo_q8, hi_q8),
+                    ratio_conf(hi, total_q4, tol, lo_q8, hi_q8));
+  };
+  if (open.top) return conf(e, 0xffffffffu);
+  if (open.bottom) return conf(0, e);
+  // Expected inside [lo, hi]: conforms fully.
+  if (static_cast<std::int64_t>(lo) * 256 <= static_cast<std::int64_t>(e) * total_q4 &&
+      static_cast<std::int64_t>(hi) * 256 >= static_cast<std::int64_t>(e) * total_q4)
+    return kFull;
+  return conf(e, e);
+}
+
+// A beacon band's pole: white half a band height and a band height below the band, in two of
+// three columns across it. A goal's bottom is carpet there: the 25 mm lines in front of a goal
+// are a few pixels high, and the two rows see the floor 0.6 and 0.43 times the goal's distance
+// away, which no single line covers.
+bool on_white_pole(const LabelImage& labels, const Box& b, std::int32_t width,
+                   std::int32_t height) {
+  if (labels.width != width || labels.height != height) return false;
+  const std::int32_t rows[2] = {b.y1 + std::max<std::int32_t>(2, b.h() / 2), b.y1 + b.h()};
+  const std::int32_t cols[3] = {b.x0 + b.w() / 4, (b.x0 + b.x1) / 2, b.x1 - b.w() / 4};
+  int white = 0, seen = 0;
+  for (std::int32_t x : cols) {
+    bool all = true, any = false;
+    for (std::int32_t y : rows) {
+      if (y >= height) continue;
+      any = true;
+      all = all && labels.px[y][x] == label_index(Label::kWhite);
+    }
+    if (!any) continue;
+    ++seen;
+    white += all ? 1 : 0;
+  }
+  return seen == 3 && white >= 2;
 }
 
 }  // namespace
@@ -97,160 +259,282 @@ std::int32_t height_above_horizon_q4(const Horizon& h, std::int32_t width, std::
 
 void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t height,
                        const CameraFrame& cam, const Horizon& hz, const ObjectParams& p,
-                       ObjectList& out) {
+                       ObjectList& out, const LabelImage* labels) {
   out.count = 0;
+  if (width <= 0 || height <= 0) return;
   auto emit = [&out](const VisionObject& o) {
     if (out.count < kMaxObjects) out.objects[out.count++] = o;
   };
   auto above = [&](std::int32_t u_q4, std::int32_t v_q4) {
     return height_above_horizon_q4(hz, width, u_q4, v_q4);
   };
-  Candidates orange, pink, yellow, blue, red, dark;
-  collect(rl, Label::kOrange, p.min_ball_pixels, orange);
-  collect(rl, Label::kPink, p.min_beacon_part_pixels, pink);
-  collect(rl, Label::kYellow, p.min_beacon_part_pixels, yellow);
-  collect(rl, Label::kBlue, p.min_beacon_part_pixels, blue);
-  collect(rl, Label::kRed, p.min_robot_pixels, red);
-  collect(rl, Label::kDarkBlue, p.min_robot_pixels, dark);
+  Candidates bins[kBins];
+  bin_regions(rl, p, bins);
+  const std::int32_t tol = kExtentTolerancePx;
 
   // Ball: the most conforming orange candidate on the floor side of the horizon.
   {
+    const Candidates& orange = bins[kBinOrange];
     VisionObject best{};
     bool have = false;
     for (int k = 0; k < orange.n; ++k) {
       const Region& r = rl.regions[orange.idx[k]];
+      const Box b = box_of(r);
       if (above(r.centroid_x_q4, r.centroid_y_q4) > p.horizon_margin_q4) continue;
-      std::uint32_t prob = density_conf(r.density_q8, p.ball_density_q8);
-      if (!touches_border(r.x_min, r.y_min, r.x_max, r.y_max, width, height))
-        prob = mul_p(prob, conformity_q15(aspect_q8(height_of(r), width_of(r)), p.ball_aspect_q8));
+      std::uint32_t prob = density_conf(r.pixels, b, p.ball_density_q8);
+      if (!cut_by_border(b, width, height).any())
+        prob = mul_p(prob, ratio_conf(b.h(), b.w(), tol, p.ball_aspect_q8, p.ball_aspect_q8));
       if (prob < p.min_probability_q15 || (have && prob <= best.probability_q15)) continue;
       best = from_box(ObjectType::kBall, static_cast<std::uint16_t>(prob), orange.idx[k], kNoRegion,
-                      r.x_min, r.y_min, r.x_max, r.y_max, r.centroid_x_q4, r.centroid_y_q4);
+                      b, r.centroid_x_q4, r.centroid_y_q4);
       have = true;
     }
     if (have) {
-      const std::uint32_t size_px =
-          std::max(width_of(rl.regions[best.region[0]]), height_of(rl.regions[best.region[0]]));
+      const Box b{best.x_min, best.y_min, best.x_max, best.y_max};
+      const Open cut = cut_by_border(b, width, height);
+      const std::int32_t d_px = std::max(b.w(), b.h());
+      // The ball's centre: its disc is d_px across; a cut side puts it d_px / 2 from the other.
+      std::int32_t cu = best.centroid_x_q4, cv = best.centroid_y_q4;
+      // (Pixel centres are at whole coordinates, as in the regions' centroids: edges at +-8 Q4.)
+      if (cut.left != cut.right) cu = cut.left ? b.x1 * 16 + 8 - d_px * 8 : b.x0 * 16 - 8 + d_px * 8;
+      if (cut.top != cut.bottom) cv = cut.top ? b.y1 * 16 + 8 - d_px * 8 : b.y0 * 16 - 8 + d_px * 8;
       std::int32_t x = 0, y = 0;
-      position_from_size(cam, best.centroid_x_q4, best.centroid_y_q4, p.ball_diameter_mm,
-                         static_cast<std::int32_t>(size_px * 16u), &x, &y);
-      place(cam, best, x, y);
+      // The centre is a ball radius above the floor, far below the camera: its ray fixes the
+      // distance 2.4 times better than the 84 mm diameter does.
+      if (!ray_to_height(cam, cu, cv, p.ball_diameter_mm / 2, &x, &y))
+        position_from_size(cam, cu, cv, p.ball_diameter_mm, d_px * 16, &x, &y);
+      place(best, x, y);
       emit(best);
     }
   }
 
   // Beacons: a region of the top colour directly above one of the bottom colour.
-  std::uint16_t used[8];
-  int n_used = 0;
   struct BeaconKind {
     ObjectType type;
-    const Candidates* top;
-    const Candidates* bottom;
+    int top, bottom;
   };
-  const BeaconKind kinds[4] = {{ObjectType::kBeaconPinkOverYellow, &pink, &yellow},
-                               {ObjectType::kBeaconYellowOverPink, &yellow, &pink},
-                               {ObjectType::kBeaconPinkOverBlue, &pink, &blue},
-                               {ObjectType::kBeaconBlueOverPink, &blue, &pink}};
+  const BeaconKind kinds[4] = {{ObjectType::kBeaconPinkOverYellow, kBinPink, kBinYellow},
+                               {ObjectType::kBeaconYellowOverPink, kBinYellow, kBinPink},
+                               {ObjectType::kBeaconPinkOverBlue, kBinPink, kBinBlue},
+                               {ObjectType::kBeaconBlueOverPink, kBinBlue, kBinPink}};
   for (const BeaconKind& kind : kinds) {
     VisionObject best{};
     bool have = false;
-    for (int a = 0; a < kind.top->n; ++a)
-      for (int b = 0; b < kind.bottom->n; ++b) {
-        const Region& t = rl.regions[kind.top->idx[a]];
-        const Region& u = rl.regions[kind.bottom->idx[b]];
-        // Stacked: the top part ends where the bottom part starts (a small gap or overlap).
-        const std::int32_t gap = static_cast<std::int32_t>(u.y_min) - t.y_max - 1;
-        const std::int32_t tol =
-            std::max<std::int32_t>(3, static_cast<std::int32_t>(height_of(t)) / 3);
-        if (gap > tol || gap < -tol) continue;
-        const std::int32_t ox0 = std::max(t.x_min, u.x_min), ox1 = std::min(t.x_max, u.x_max);
-        const std::int32_t overlap = ox1 - ox0 + 1;
-        if (overlap * 2 < static_cast<std::int32_t>(std::min(width_of(t), width_of(u)))) continue;
-        const std::int32_t x0 = std::min(t.x_min, u.x_min), x1 = std::max(t.x_max, u.x_max);
-        const std::int32_t y0 = t.y_min, y1 = std::max(t.y_max, u.y_max);
+    int best_a = 0, best_b = 0;
+    Candidates& top = bins[kind.top];
+    Candidates& bottom = bins[kind.bottom];
+    for (int a = 0; a < top.n; ++a)
+      for (int b = 0; b < bottom.n; ++b) {
+        const Region& t = rl.regions[top.idx[a]];
+        const Region& u = rl.regions[bottom.idx[b]];
+        const Box bt = box_of(t), bu = box_of(u);
+        const std::int32_t w_max = std::max(bt.w(), bu.w());
+        // Stacked: the top part ends where the bottom part starts, within a third of the top
+        // part's height (which also covers the slope of the boundary under a camera roll: a
+        // rolled band is taller by as much as the boundary slopes), plus the boundary's curvature
+        // (a circle of the cylinder seen from above or below: an ellipse up to 1/8 of the width
+        // high for views within 14 degrees of the horizontal), which matters for a band cut short
+        // by the image's border.
+        const std::int32_t gap = bu.y0 - bt.y1 - 1;
+        const std::int32_t gap_tol = std::max<std::int32_t>(3, bt.h() / 3) + w_max / 8;
+        if (gap > gap_tol || gap < -gap_tol) continue;
+        const std::int32_t ox0 = std::max(bt.x0, bu.x0), ox1 = std::min(bt.x1, bu.x1);
+        if ((ox1 - ox0 + 1) * 2 < std::min(bt.w(), bu.w())) continue;
+        const Box bb{std::min(bt.x0, bu.x0), bt.y0, std::max(bt.x1, bu.x1), std::max(bt.y1, bu.y1)};
+        // Pink is only on beacons: the other part is a beacon band, whatever the conformity.
+        Candidates& other = kind.top == kBinPink ? bottom : top;
+        const Box& bo = kind.top == kBinPink ? bu : bt;
+        const Box& bp = kind.top == kBinPink ? bt : bu;
+        if (bo.w() <= 2 * bp.w() + 2) other.beacon_band[kind.top == kBinPink ? b : a] = true;
         const std::uint32_t cx = (static_cast<std::uint32_t>(t.centroid_x_q4) * t.pixels +
                                   static_cast<std::uint32_t>(u.centroid_x_q4) * u.pixels) /
                                  (static_cast<std::uint32_t>(t.pixels) + u.pixels);
-        const std::uint32_t cy = static_cast<std::uint32_t>(y0 + y1 + 1) * 8u;
-        if (above(static_cast<std::int32_t>(cx), y0 * 16) < -p.horizon_margin_q4) continue;
-        std::uint32_t prob = conformity_q15(width_of(t), width_of(u));
-        prob = mul_p(prob, density_conf(std::min(t.density_q8, u.density_q8), p.beacon_density_q8));
-        if (!touches_border(x0, y0, x1, y1, width, height))
-          prob = mul_p(prob, conformity_q15(aspect_q8(static_cast<std::uint32_t>(y1 - y0 + 1),
-                                                      static_cast<std::uint32_t>(x1 - x0 + 1)),
-                                            p.beacon_aspect_q8));
+        const std::uint32_t cy = static_cast<std::uint32_t>(bb.y0 + bb.y1) * 8u;
+        if (above(static_cast<std::int32_t>(cx), bb.y0 * 16) < -p.horizon_margin_q4) continue;
+        const Open ct = cut_by_border(bt, width, height), cu = cut_by_border(bu, width, height);
+        std::uint32_t prob = kFull;
+        // Band widths: not judged when a side is cut; a band cut at the top (bottom) border can
+        // only look narrower than the other.
+        if (!ct.sides() && !cu.sides()) {
+          std::int32_t wt = bt.w(), wu = bu.w();
+          if (ct.top && wt < wu) wt = wu;
+          if (cu.bottom && wu < wt) wu = wt;
+          prob = equal_conf(wt, wu);
+        }
+        prob = mul_p(prob, std::min(density_conf(t.pixels, bt, p.beacon_density_q8),
+                                    density_conf(u.pixels, bu, p.beacon_density_q8)));
+        if (!cut_by_border(bb, width, height).any())
+          prob = mul_p(prob, ratio_conf(bb.h(), bb.w(), tol, p.beacon_aspect_q8, p.beacon_aspect_q8));
         if (prob < p.min_probability_q15 || (have && prob <= best.probability_q15)) continue;
-        best = from_box(kind.type, static_cast<std::uint16_t>(prob), kind.top->idx[a],
-                        kind.bottom->idx[b], x0, y0, x1, y1, cx, cy);
+        best = from_box(kind.type, static_cast<std::uint16_t>(prob), top.idx[a], bottom.idx[b], bb,
+                        cx, cy);
+        best_a = a;
+        best_b = b;
         have = true;
       }
     if (have) {
+      const Region& t = rl.regions[best.region[0]];
+      const Region& u = rl.regions[best.region[1]];
+      const Box bt = box_of(t), bu = box_of(u);
+      const bool top_cut = bt.y0 <= 0, bottom_cut = bu.y1 >= height - 1;
       std::int32_t x = 0, y = 0;
-      position_from_size(cam, best.centroid_x_q4, best.centroid_y_q4, p.beacon_height_mm,
-                         (best.y_max - best.y_min + 1) * 16, &x, &y);
-      place(cam, best, x, y);
+      // From the height of both bands, or of the one band the border leaves whole.
+      if (top_cut != bottom_cut) {
+        const Region& whole = top_cut ? u : t;
+        position_from_size(cam, whole.centroid_x_q4, whole.centroid_y_q4, p.beacon_height_mm / 2,
+                           box_of(whole).h() * 16, &x, &y);
+      } else {
+        position_from_size(cam, best.centroid_x_q4, best.centroid_y_q4, p.beacon_height_mm,
+                           (best.y_max - best.y_min + 1) * 16, &x, &y);
+      }
+      place(best, x, y);
       emit(best);
-      used[n_used++] = best.region[0];
-      used[n_used++] = best.region[1];
+      top.beacon_band[best_a] = true;
+      bottom.beacon_band[best_b] = true;
     }
   }
-  auto is_used = [&](std::uint16_t r) {
-    for (int i = 0; i < n_used; ++i)
-      if (used[i] == r) return true;
-    return false;
+
+  // Nearer objects that can hide part of a goal or a robot: robots and the ball.
+  auto for_each_occluder = [&](auto&& f) {
+    for (int bin : {kBinRed, kBinDark, kBinOrange})
+      for (int k = 0; k < bins[bin].n; ++k) f(rl.regions[bins[bin].idx[k]]);
   };
 
-  // Goals: the largest yellow / blue region not part of a beacon, standing on the floor.
+  // Goals: the largest yellow / blue region that is no beacon band, with its pieces on the other
+  // side of an occluder, standing on the floor.
   const struct {
     ObjectType type;
-    const Candidates* c;
-  } goals[2] = {{ObjectType::kGoalYellow, &yellow}, {ObjectType::kGoalBlue, &blue}};
+    int bin;
+  } goals[2] = {{ObjectType::kGoalYellow, kBinYellow}, {ObjectType::kGoalBlue, kBinBlue}};
   for (const auto& g : goals) {
-    for (int k = 0; k < g.c->n; ++k) {
-      const std::uint16_t ri = g.c->idx[k];
-      const Region& r = rl.regions[ri];
-      if (is_used(ri) || r.pixels < p.min_goal_pixels) continue;
-      if (above(r.centroid_x_q4, r.y_max * 16) > p.horizon_margin_q4) continue;
-      std::uint32_t prob = density_conf(r.density_q8, p.goal_density_q8);
-      if (!touches_border(r.x_min, r.y_min, r.x_max, r.y_max, width, height))
-        prob = mul_p(prob, conformity_q15(aspect_q8(height_of(r), width_of(r)), p.goal_aspect_q8));
+    const Candidates& c = bins[g.bin];
+    for (int k = 0; k < c.n; ++k) {
+      const std::uint16_t ri = c.idx[k];
+      const Region& seed = rl.regions[ri];
+      if (c.beacon_band[k] || seed.pixels < p.min_goal_pixels) continue;
+      Box b = box_of(seed);
+      std::uint32_t pixels = seed.pixels;
+      std::uint64_t sum_cx = static_cast<std::uint64_t>(seed.centroid_x_q4) * seed.pixels;
+      // Pieces: same colour, overlapping the goal's rows, with the columns between them inside an
+      // occluder that overlaps both.
+      for (int m = 0; m < c.n; ++m) {
+        if (m == k || c.beacon_band[m]) continue;
+        const Region& q = rl.regions[c.idx[m]];
+        const Box bq = box_of(q);
+        const std::int32_t oy = std::min(b.y1, bq.y1) - std::max(b.y0, bq.y0) + 1;
+        if (oy * 2 < std::min(b.h(), bq.h())) continue;
+        const std::int32_t g0 = bq.x0 > b.x1 ? b.x1 + 1 : bq.x1 + 1;
+        const std::int32_t g1 = bq.x0 > b.x1 ? bq.x0 - 1 : b.x0 - 1;
+        if (overlap_x(b, bq)) continue;  // side by side only
+        bool bridged = false;
+        for_each_occluder([&](const Region& o) {
+          const Box bo = box_of(o);
+          if (bo.x0 <= g0 && bo.x1 >= g1 && overlap_y(bo, b) && overlap_y(bo, bq)) bridged = true;
+        });
+        if (!bridged) continue;
+        b = Box{std::min(b.x0, bq.x0), std::min(b.y0, bq.y0), std::max(b.x1, bq.x1),
+                std::max(b.y1, bq.y1)};
+        pixels += q.pixels;
+        sum_cx += static_cast<std::uint64_t>(q.centroid_x_q4) * q.pixels;
+      }
+      // Occluders: their share of the box counts as goal, and the edges they reach are open.
+      Open open = cut_by_border(b, width, height);
+      std::uint32_t hidden = 0;
+      for_each_occluder([&](const Region& o) {
+        const Box bo = box_of(o);
+        const std::int32_t area = intersection_area(b, bo);
+        if (area == 0) return;
+        const std::int64_t share = static_cast<std::int64_t>(o.pixels) * area /
+                                   (static_cast<std::int64_t>(bo.w()) * bo.h());
+        hidden += static_cast<std::uint32_t>(std::min<std::int64_t>(share, area));
+        open.left = open.left || bo.x0 <= b.x0;
+        open.right = open.right || bo.x1 >= b.x1;
+        open.top = open.top || bo.y0 <= b.y0;
+        open.bottom = open.bottom || bo.y1 >= b.y1;
+      });
+      const std::uint32_t cx = static_cast<std::uint32_t>(sum_cx / pixels);
+      if (!open.bottom && above(static_cast<std::int32_t>(cx), b.y1 * 16) > p.horizon_margin_q4)
+        continue;
+      if (!open.bottom && labels != nullptr && on_white_pole(*labels, b, width, height)) continue;
+      const std::uint32_t area = static_cast<std::uint32_t>(b.w() * b.h());
+      std::uint32_t prob = density_conf(std::min(pixels + hidden, area), b, p.goal_density_q8);
+      if (!open.any())
+        prob = mul_p(prob, ratio_conf(b.h(), b.w(), tol, p.goal_aspect_min_q8, p.goal_aspect_max_q8));
+      prob = mul_p(prob, horizon_split_conf(cam, hz, width, b, open, static_cast<std::int32_t>(cx),
+                                            p.goal_height_mm, p.horizon_margin_q4));
       if (prob < p.min_probability_q15) continue;
-      VisionObject o = from_box(g.type, static_cast<std::uint16_t>(prob), ri, kNoRegion, r.x_min,
-                                r.y_min, r.x_max, r.y_max, r.centroid_x_q4, r.centroid_y_q4);
-      std::int32_t x = 0, y = 0;
-      // A goal stands on the floor: when its base is in view (not cut by the image's bottom), the
-      // floor point under it is far more accurate than its height, which also takes in the
-      // inside and top faces seen from above.
-      if (r.y_max + 1 >= height ||
-          !pixel_to_ground(cam, r.centroid_x_q4, r.y_max * 16 + 8, 20000, &x, &y))
-        position_from_size(cam, o.centroid_x_q4, o.centroid_y_q4, p.goal_height_mm,
-                           static_cast<std::int32_t>(height_of(r) * 16u), &x, &y);
-      place(cam, o, x, y);
+      const std::uint32_t cy = static_cast<std::uint32_t>(b.y0 + b.y1) * 8u;
+      VisionObject o = from_box(g.type, static_cast<std::uint16_t>(prob), ri, kNoRegion, b, cx, cy);
+      // A goal stands on the floor: the floor point under its bottom and its height give the
+      // distance with about the same error per pixel (d^2 / (f * 244 mm) and d^2 / (f * 320 mm));
+      // with both in view, their mean. With the bottom hidden, where the top edge's ray meets the
+      // goal's height.
+      std::int32_t x = 0, y = 0, xs = 0, ys = 0;
+      const bool floor_ok =
+          !open.bottom && pixel_to_ground(cam, static_cast<std::int32_t>(cx), b.y1 * 16 + 8,
+                                          kMaxRangeMm, &x, &y);
+      if (floor_ok && !open.top) {
+        position_from_size(cam, static_cast<std::int32_t>(cx), static_cast<std::int32_t>(cy),
+                           p.goal_height_mm, b.h() * 16, &xs, &ys);
+        x = (x + xs) / 2;
+        y = (y + ys) / 2;
+      } else if (!floor_ok) {
+        if (open.top || !ray_to_height(cam, static_cast<std::int32_t>(cx), b.y0 * 16 - 8,
+                                       p.goal_height_mm, &x, &y))
+          position_from_size(cam, static_cast<std::int32_t>(cx), static_cast<std::int32_t>(cy),
+                             p.goal_height_mm, b.h() * 16, &x, &y);
+      }
+      place(o, x, y);
       emit(o);
       break;
     }
   }
 
-  // Robots: uniform patches below the horizon, placed at the floor point under the patch.
+  // Robots: uniform patches standing on the floor, placed beyond the floor point under the patch.
   const struct {
     ObjectType type;
-    const Candidates* c;
-  } robots[2] = {{ObjectType::kRobotRed, &red}, {ObjectType::kRobotDarkBlue, &dark}};
+    int bin;
+  } robots[2] = {{ObjectType::kRobotRed, kBinRed}, {ObjectType::kRobotDarkBlue, kBinDark}};
   for (const auto& rb : robots) {
+    const Candidates& c = bins[rb.bin];
     int n = 0;
-    for (int k = 0; k < rb.c->n && n < kMaxRobotsPerColour; ++k) {
-      const Region& r = rl.regions[rb.c->idx[k]];
-      if (above(r.centroid_x_q4, r.centroid_y_q4) > p.horizon_margin_q4) continue;
-      const std::uint32_t prob = density_conf(r.density_q8, p.robot_density_q8);
+    Box accepted[kMaxRobotsPerColour];
+    for (int k = 0; k < c.n && n < kMaxRobotsPerColour; ++k) {
+      const Region& r = rl.regions[c.idx[k]];
+      const Box b = box_of(r);
+      const Open cut = cut_by_border(b, width, height);
+      // A piece mostly inside a larger robot of its colour (a leg, a patch the blur cut off) is
+      // part of that robot.
+      bool part = false;
+      for (int m = 0; m < n; ++m) part = part || intersection_area(b, accepted[m]) * 2 >= b.w() * b.h();
+      if (part) continue;
+      // Its feet are on the floor, below the horizon; its head may reach above (280 mm).
+      if (!cut.bottom && above(r.centroid_x_q4, b.y1 * 16) > p.horizon_margin_q4) continue;
+      std::uint32_t prob = density_conf(r.pixels, b, p.robot_density_q8);
+      // No taller than a robot: at least camera height / robot height of it below the horizon.
+      if (!cut.top && !cut.bottom && hz.valid && cam.pos_dmm[2] > 0) {
+        const std::int64_t e = div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * 256,
+                                         static_cast<std::int64_t>(p.robot_height_mm) * 10);
+        const std::int32_t below_q4 = -above(r.centroid_x_q4, b.y1 * 16 + 8) + p.horizon_margin_q4;
+        prob = mul_p(prob, ratio_conf(below_q4, b.h() * 16, tol * 16,
+                                      static_cast<std::uint32_t>(e < 1 ? 1 : e), 0xffffffffu));
+      }
       if (prob < p.min_probability_q15) continue;
-      VisionObject o =
-          from_box(rb.type, static_cast<std::uint16_t>(prob), rb.c->idx[k], kNoRegion, r.x_min,
-                   r.y_min, r.x_max, r.y_max, r.centroid_x_q4, r.centroid_y_q4);
+      VisionObject o = from_box(rb.type, static_cast<std::uint16_t>(prob), c.idx[k], kNoRegion, b,
+                                r.centroid_x_q4, r.centroid_y_q4);
       std::int32_t x = 0, y = 0;
-      if (!pixel_to_ground(cam, r.centroid_x_q4, r.y_max * 16 + 8, 20000, &x, &y)) continue;
-      place(cam, o, x, y);
+      if (!cut.bottom && pixel_to_ground(cam, r.centroid_x_q4, b.y1 * 16 + 8, kMaxRangeMm, &x, &y)) {
+        push_away(cam, p.robot_centre_behind_mm, &x, &y);
+      } else if (cut.top || !ray_to_height(cam, r.centroid_x_q4, b.y0 * 16 - 8, p.robot_height_mm,
+                                           &x, &y)) {
+        // Feet and head out of view: nearer than the floor point under the image's bottom row.
+        if (!pixel_to_ground(cam, r.centroid_x_q4, b.y1 * 16 + 8, kMaxRangeMm, &x, &y))
+          position_from_size(cam, r.centroid_x_q4, r.centroid_y_q4, p.robot_height_mm,
+                             b.h() * 16, &x, &y);
+      }
+      place(o, x, y);
       emit(o);
-      ++n;
+      accepted[n++] = b;
     }
   }
 }

@@ -44,7 +44,8 @@ FrameStatus run_pipeline(const YCbCrFrame& f, const CameraPose& pose, const Defa
   out.horizon = compute_horizon(cam, width);
   if (!out.horizon.valid) out.flags |= kNoHorizon;
 
-  recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects);
+  recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects,
+                    &ws.labels);
   if (detect_lines(ws.labels, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
     clear_result(out);
     out.status = FrameStatus::kBadParams;

@@ -5,11 +5,27 @@
 // Constraints: minimum size, density (pixels / bounding box), aspect ratio (height / width) and
 // position relative to the horizon from the camera pose. The probability of an object is the
 // product of its conformities, each min(observed, expected) / max(observed, expected) (the paper's
-// example: expected aspect 2.0, observed 1.5 -> 0.75); a density above the expected one conforms
-// fully, and an aspect ratio is not judged when the region touches the image border (cut off).
-// Distance and bearing: from the known object size along the pixel ray (camera_geometry.h); robots,
-// whose size varies with pose, from the floor point under their region.
-// Bounded work: only the kMaxCandidatesPerColour largest regions of each colour are considered.
+// example: expected aspect 2.0, observed 1.5 -> 0.75). Measured extents are uncertain by
+// kExtentTolerancePx (optics blur and mixed pixels at the edges), so an observation conforms fully
+// when it is within that tolerance of the expected value; a density above the expected one
+// conforms fully. What a box edge cut by the image border or hidden behind a nearer object
+// (an "open" edge) does not show is not judged: an aspect ratio with an open edge, a cut beacon
+// band's width, a goal's bottom on the floor when it is hidden.
+// Position relative to the horizon: objects on the floor have their bottom below it; a goal or a
+// robot of known height H standing on the floor is crossed by the horizon at the fraction
+// camera height / H from its bottom, at any distance (the paper's "position relative to the
+// horizon", made quantitative).
+// Pink exists only on beacons: a yellow or blue region stacked with pink is a beacon band, never
+// a goal, even when the beacon as a whole conforms too little to be reported; nor is one standing
+// on white (a beacon's pole) half and one band height below its bottom edge.
+// Occlusion: a goal seen behind a robot or the ball is assembled from its pieces on either side
+// of the occluder, and the occluder's share of the box counts towards the goal's density.
+// Distance and bearing: from the known object size along the pixel ray, or from where the pixel
+// ray of a point of known height (the floor under an object, the ball's centre, a goal's or a
+// robot's top) meets that height (camera_geometry.h); a robot's centre lies
+// robot_centre_behind_mm beyond the floor point under its nearest foot.
+// Bounded work: one pass over the regions bins them by label, keeping the kMaxCandidatesPerColour
+// largest regions of each object colour; everything after works on those bins.
 // Units: probability Q15 (32768 = 1), positions mm, bearing micro-radians, pixels Q4 where named.
 #ifndef AIBO_FIRMWARE_VISION_OBJECTS_H
 #define AIBO_FIRMWARE_VISION_OBJECTS_H
@@ -17,6 +33,7 @@
 #include <cstdint>
 
 #include "firmware/vision/camera_geometry.h"
+#include "firmware/vision/frame_view.h"
 #include "firmware/vision/regions.h"
 
 namespace aibo::vision {
@@ -39,12 +56,20 @@ inline constexpr int kMaxObjects = 1 + 4 + 2 + 2 * kMaxRobotsPerColour;  // 15
 // Eight largest regions per colour: more than the parts of all objects of one colour that can be
 // in view (a goal, two beacon halves, robots), while bounding the pair search to 8 x 8.
 inline constexpr int kMaxCandidatesPerColour = 8;
+// One pixel per measured extent (width or height): the optics blur the edges over about a pixel
+// and the segmented boundary falls on either side of a mixed pixel.
+inline constexpr std::int32_t kExtentTolerancePx = 1;
 
 struct ObjectParams {
   // Known sizes (mm): assumptions for a legged-league field, to be set per field.
   std::int32_t ball_diameter_mm = 80;
   std::int32_t beacon_height_mm = 200;  // both colour bands
-  std::int32_t goal_height_mm = 300;
+  std::int32_t goal_height_mm = 320;    // 300 mm walls under a 20 mm roof (the lab's goals)
+  std::int32_t robot_height_mm = 280;   // ERS-7 standing, head up (278 mm, Sony's figure)
+  // The floor point under a robot's lowest pixel is its nearest foot: 75..135 mm before its centre
+  // for an ERS-7-sized robot (legs 95 mm before and behind, 55 mm beside the centre) seen from any
+  // side; the middle of that range.
+  std::int32_t robot_centre_behind_mm = 105;
   std::uint16_t min_ball_pixels = 6;
   std::uint16_t min_beacon_part_pixels = 8;
   std::uint16_t min_goal_pixels = 40;
@@ -54,12 +79,16 @@ struct ObjectParams {
   std::uint16_t ball_density_q8 = 201;        // pi / 4 of the bounding box
   std::uint16_t beacon_aspect_q8 = 512;       // 2.0 (the paper's example)
   std::uint16_t beacon_density_q8 = 217;      // 0.85
-  std::uint16_t goal_aspect_q8 = 96;          // 300 / 800 mm
+  // A goal is a box open at the front: 320 mm high, 840 mm wide seen from the front or the back
+  // (0.38) and 320 mm deep from the side (1.0); any aspect in between conforms.
+  std::uint16_t goal_aspect_min_q8 = 97;
+  std::uint16_t goal_aspect_max_q8 = 256;
   std::uint16_t goal_density_q8 = 154;        // 0.6
   std::uint16_t robot_density_q8 = 102;       // 0.4
   std::uint16_t min_probability_q15 = 16384;  // 0.5
-  // Objects on the floor must not lie more than this above the horizon (Q4 pixels), and beacons
-  // must reach above the horizon by at least minus this.
+  // The horizon's uncertainty (the pose's error), Q4 pixels: objects on the floor must not lie
+  // more than this above the horizon, beacons must reach above it by at least minus this, and
+  // where the horizon crosses a goal or a robot is judged to within this.
   std::int32_t horizon_margin_q4 = 8 * 16;
 };
 
@@ -86,9 +115,11 @@ std::int32_t height_above_horizon_q4(const Horizon& h, std::int32_t width, std::
 // min/max ratio, Q15.
 std::uint16_t conformity_q15(std::uint32_t observed, std::uint32_t expected);
 
+// labels (optional): the frame's label image, for what lies under a goal candidate - a goal stands
+// on the carpet, a beacon's band on its white pole (the band's other colour may be out of view).
 void recognise_objects(const RegionList& regions, std::int32_t width, std::int32_t height,
                        const CameraFrame& cam, const Horizon& horizon, const ObjectParams& params,
-                       ObjectList& out);
+                       ObjectList& out, const LabelImage* labels = nullptr);
 
 }  // namespace aibo::vision
 
