@@ -246,6 +246,8 @@ v::VisionParams params_for(const World& w) {
         }
       }
       if (hi > lo) p.objects.beacon_height_mm = static_cast<std::int32_t>(std::lround(hi - lo));
+      if (pr.radius_mm > 0)
+        p.objects.beacon_diameter_mm = static_cast<std::int32_t>(std::lround(2 * pr.radius_mm));
     }
   }
   return p;

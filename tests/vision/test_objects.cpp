@@ -32,14 +32,14 @@ struct Scene {
   ObjectList recognise(std::int32_t tilt = kTilt10Down, std::int32_t nod = 0) {
     return recognise_pose(CameraPose{tilt, 0, nod, 0, 0});
   }
-  ObjectList recognise_pose(const CameraPose& pose) {
+  ObjectList recognise_pose(const CameraPose& pose, const ObjectParams& params = ObjectParams{}) {
     encode_runs(*img, kObjectLabels, *runs);
     form_regions(*runs, 0, *regions);
     const CameraFrame cam = camera_frame(pose, CameraModel{});
     const Horizon hz = compute_horizon(cam, 208);
     ObjectList out{};
     AIBO_EXPECT_NO_ALLOC(
-        recognise_objects(*regions, 208, 160, cam, hz, ObjectParams{}, out, img.get()));
+        recognise_objects(*regions, 208, 160, cam, hz, params, out, img.get()));
     return out;
   }
 };
@@ -189,6 +189,29 @@ TEST(Objects, HorizonAndShapeConstraintsRejectSpuriousRegions) {
   Scene s2;
   s2.disc(100, 15, 8, Label::kOrange);
   EXPECT_NE(find(s2.recognise(-700000), ObjectType::kBall), nullptr);
+}
+
+TEST(Objects, ABeaconBandHiddenByARobotIsNotMeasured) {
+  // Pink over yellow, 12 + 12 rows; then a robot in front of the lower half of the yellow band.
+  auto beacon = [](Scene& s) {
+    s.box(160, 10, 171, 21, Label::kPink);
+    s.box(160, 22, 171, 33, Label::kYellow);
+  };
+  Scene whole;
+  beacon(whole);
+  const ObjectList wl = whole.recognise();
+  const VisionObject* w = find(wl, ObjectType::kBeaconPinkOverYellow);
+  ASSERT_NE(w, nullptr);
+  Scene hidden;
+  beacon(hidden);
+  hidden.box(150, 28, 185, 60, Label::kRed);
+  const ObjectList hl = hidden.recognise();
+  const VisionObject* h = find(hl, ObjectType::kBeaconPinkOverYellow);
+  ASSERT_NE(h, nullptr);
+  ASSERT_NE(find(hl, ObjectType::kRobotRed), nullptr);
+  // 18 of 24 rows show: from their height the beacon would be 4/3 as far; from the whole pink
+  // band (100 mm) it is where it was, within the centre's shift.
+  EXPECT_NEAR(h->distance_mm, w->distance_mm, w->distance_mm / 40);
 }
 
 TEST(Objects, TheHorizonCrossesAGoalAtCameraHeightOverGoalHeight) {
@@ -341,6 +364,31 @@ TEST(Objects, OnlyTheLargestCandidatesOfAColourAreConsidered) {
   Scene room;
   scene(room, kMaxCandidatesPerColour - 1);
   EXPECT_NE(find(room.recognise(), ObjectType::kBall), nullptr);
+}
+
+TEST(Objects, DegenerateParametersAndFramesStayDefined) {
+  // Zero sizes and minimums, a zero threshold: every rule's division is guarded.
+  Scene s;
+  s.disc(100, 120, 10, Label::kOrange);
+  s.box(160, 10, 171, 21, Label::kPink);
+  s.box(160, 22, 171, 33, Label::kYellow);
+  s.box(20, 38, 69, 56, Label::kBlue);
+  s.box(175, 70, 199, 159, Label::kRed);
+  ObjectParams p{};
+  p.ball_diameter_mm = p.beacon_height_mm = p.beacon_diameter_mm = 0;
+  p.goal_height_mm = p.robot_height_mm = p.robot_centre_behind_mm = 0;
+  p.min_ball_pixels = p.min_beacon_part_pixels = p.min_goal_pixels = p.min_robot_pixels = 0;
+  p.min_probability_q15 = 0;
+  const ObjectList l = s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, p);
+  EXPECT_LE(l.count, kMaxObjects);
+  // Looking straight down (no horizon) and a frame size the label image does not have.
+  const ObjectList d = s.recognise_pose(CameraPose{-1570796, 0, 0, 0, 0});
+  EXPECT_LE(d.count, kMaxObjects);
+  ObjectList out{};
+  const CameraFrame cam = camera_frame(CameraPose{kTilt10Down, 0, 0, 0, 0}, CameraModel{});
+  recognise_objects(*s.regions, 0, 0, cam, compute_horizon(cam, 208), ObjectParams{}, out,
+                    s.img.get());
+  EXPECT_EQ(out.count, 0);
 }
 
 TEST(Objects, NoiseOnlyFramesGiveNothingAndWorkStaysBounded) {

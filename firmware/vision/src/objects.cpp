@@ -220,7 +220,8 @@ std::uint16_t horizon_split_conf(const CameraFrame& cam, const Horizon& hz, std:
 // away, which no single line covers.
 bool on_white_pole(const LabelImage& labels, const Box& b, std::int32_t width,
                    std::int32_t height) {
-  if (labels.width != width || labels.height != height) return false;
+  if (labels.width != width || labels.height != height || width > kMaxWidth || height > kMaxHeight)
+    return false;
   const std::int32_t rows[2] = {b.y1 + std::max<std::int32_t>(2, b.h() / 2), b.y1 + b.h()};
   const std::int32_t cols[3] = {b.x0 + b.w() / 4, (b.x0 + b.x1) / 2, b.x1 - b.w() / 4};
   int white = 0, seen = 0;
@@ -308,6 +309,33 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
     }
   }
 
+  // Nearer objects that can hide part of a beacon, a goal or a robot: robots and the ball.
+  auto for_each_occluder = [&](auto&& f) {
+    for (int bin : {kBinRed, kBinDark, kBinOrange})
+      for (int k = 0; k < bins[bin].n; ++k) f(rl.regions[bins[bin].idx[k]]);
+  };
+  // An occluder across at least half of the box's width, touching its bottom (top) edge and
+  // reaching past it, hides that edge.
+  auto covers_half = [](const Box& o, const Box& b) {
+    return (std::min(o.x1, b.x1) - std::max(o.x0, b.x0) + 1) * 2 >= b.w();
+  };
+  auto hidden_below = [&](const Box& b) {
+    bool hidden = false;
+    for_each_occluder([&](const Region& o) {
+      const Box bo = box_of(o);
+      hidden = hidden || (covers_half(bo, b) && bo.y0 <= b.y1 + 1 && bo.y1 > b.y1);
+    });
+    return hidden;
+  };
+  auto hidden_above = [&](const Box& b) {
+    bool hidden = false;
+    for_each_occluder([&](const Region& o) {
+      const Box bo = box_of(o);
+      hidden = hidden || (covers_half(bo, b) && bo.y1 >= b.y0 - 1 && bo.y0 < b.y0);
+    });
+    return hidden;
+  };
+
   // Beacons: a region of the top colour directly above one of the bottom colour.
   struct BeaconKind {
     ObjectType type;
@@ -376,13 +404,18 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       const Region& t = rl.regions[best.region[0]];
       const Region& u = rl.regions[best.region[1]];
       const Box bt = box_of(t), bu = box_of(u);
-      const bool top_cut = bt.y0 <= 0, bottom_cut = bu.y1 >= height - 1;
+      const Open ot = cut_by_border(bt, width, height), ou = cut_by_border(bu, width, height);
+      const bool top_cut = ot.top || hidden_above(bt), bottom_cut = ou.bottom || hidden_below(bu);
       std::int32_t x = 0, y = 0;
-      // From the height of both bands, or of the one band the border leaves whole.
+      // From the height of both bands, or of the one band the border or an occluder leaves
+      // whole, or with both cut from the width (the cylinder's diameter) of the wider band.
       if (top_cut != bottom_cut) {
         const Region& whole = top_cut ? u : t;
         position_from_size(cam, whole.centroid_x_q4, whole.centroid_y_q4, p.beacon_height_mm / 2,
                            box_of(whole).h() * 16, &x, &y);
+      } else if (top_cut && !ot.sides() && !ou.sides()) {
+        position_from_size(cam, best.centroid_x_q4, best.centroid_y_q4, p.beacon_diameter_mm,
+                           std::max(bt.w(), bu.w()) * 16, &x, &y);
       } else {
         position_from_size(cam, best.centroid_x_q4, best.centroid_y_q4, p.beacon_height_mm,
                            (best.y_max - best.y_min + 1) * 16, &x, &y);
@@ -393,12 +426,6 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       bottom.beacon_band[best_b] = true;
     }
   }
-
-  // Nearer objects that can hide part of a goal or a robot: robots and the ball.
-  auto for_each_occluder = [&](auto&& f) {
-    for (int bin : {kBinRed, kBinDark, kBinOrange})
-      for (int k = 0; k < bins[bin].n; ++k) f(rl.regions[bins[bin].idx[k]]);
-  };
 
   // Goals: the largest yellow / blue region that is no beacon band, with its pieces on the other
   // side of an occluder, standing on the floor.
@@ -512,7 +539,7 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       if (!cut.bottom && above(r.centroid_x_q4, b.y1 * 16) > p.horizon_margin_q4) continue;
       std::uint32_t prob = density_conf(r.pixels, b, p.robot_density_q8);
       // No taller than a robot: at least camera height / robot height of it below the horizon.
-      if (!cut.top && !cut.bottom && hz.valid && cam.pos_dmm[2] > 0) {
+      if (!cut.top && !cut.bottom && hz.valid && cam.pos_dmm[2] > 0 && p.robot_height_mm > 0) {
         const std::int64_t e = div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * 256,
                                          static_cast<std::int64_t>(p.robot_height_mm) * 10);
         const std::int32_t below_q4 = -above(r.centroid_x_q4, b.y1 * 16 + 8) + p.horizon_margin_q4;

@@ -64,6 +64,7 @@ struct ObjectParams {
   // Known sizes (mm): assumptions for a legged-league field, to be set per field.
   std::int32_t ball_diameter_mm = 80;
   std::int32_t beacon_height_mm = 200;  // both colour bands
+  std::int32_t beacon_diameter_mm = 100;
   std::int32_t goal_height_mm = 320;    // 300 mm walls under a 20 mm roof (the lab's goals)
   std::int32_t robot_height_mm = 280;   // ERS-7 standing, head up (278 mm, Sony's figure)
   // The floor point under a robot's lowest pixel is its nearest foot: 75..135 mm before its centre
