@@ -158,6 +158,20 @@ TEST(Objects, SmallBeaconWithinAPixelOfItsShapeConforms) {
   EXPECT_LT(b8->probability_q15, conformity_q15(5, 7) + 1);
 }
 
+TEST(Objects, ABandCutByTheBorderCanOnlyLookNarrower) {
+  // The yellow band cut by the right border shows 8 of its 12 columns: a beacon.
+  Scene cut;
+  cut.box(192, 20, 203, 31, Label::kPink);
+  cut.box(200, 32, 207, 43, Label::kYellow);
+  EXPECT_NE(find(cut.recognise(), ObjectType::kBeaconPinkOverYellow), nullptr);
+  // A 4-px pink speck on a yellow region cut by the border and 16 wide: the cut yellow is at
+  // least that wide, four times the pink (5 / 15 after the tolerance): no beacon.
+  Scene speck;
+  speck.box(192, 20, 195, 23, Label::kPink);
+  speck.box(192, 24, 207, 47, Label::kYellow);
+  EXPECT_EQ(find(speck.recognise(), ObjectType::kBeaconPinkOverYellow), nullptr);
+}
+
 TEST(Objects, CurvedBoundaryOfAWideBandCutByTheBorder) {
   // The top band is cut by the image's top border to 8 rows; the bottom band's top curves up by
   // 6 rows in the middle (the boundary circle seen from below). Wide bands (40 px) allow 40 / 8 =

@@ -381,12 +381,12 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
         if (above(static_cast<std::int32_t>(cx), bb.y0 * 16) < -p.horizon_margin_q4) continue;
         const Open ct = cut_by_border(bt, width, height), cu = cut_by_border(bu, width, height);
         std::uint32_t prob = kFull;
-        // Band widths: not judged when a side is cut; a band cut at the top (bottom) border can
-        // only look narrower than the other.
-        if (!ct.sides() && !cu.sides()) {
+        // Band widths: a band cut by the border can only look narrower than it is (a rolled
+        // band's width is cut by the top or bottom border too); not judged when both are cut.
+        if (!ct.any() || !cu.any()) {
           std::int32_t wt = bt.w(), wu = bu.w();
-          if (ct.top && wt < wu) wt = wu;
-          if (cu.bottom && wu < wt) wu = wt;
+          if (ct.any() && wt < wu) wt = wu;
+          if (cu.any() && wu < wt) wu = wt;
           prob = equal_conf(wt, wu);
         }
         prob = mul_p(prob, std::min(density_conf(t.pixels, bt, p.beacon_density_q8),
