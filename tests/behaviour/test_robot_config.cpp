@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "host_sim/camera.h"
@@ -26,6 +27,7 @@ TEST(RobotConfig, ObjectSizesAreTheWorldFiles) {
     ASSERT_TRUE(sim::load_world_file(sim::scenario_path(AIBO_SIM_SCENARIO_DIR, name), &w, &err))
         << err;
     int balls = 0, beacons = 0, goals = 0;
+    std::map<int, double> goal_top_mm;
     for (const sim::Primitive& p : w.primitives) {
       const sim::Object& o = w.objects[static_cast<std::size_t>(p.object)];
       if (o.kind == sim::ObjectKind::kBall) {
@@ -34,8 +36,8 @@ TEST(RobotConfig, ObjectSizesAreTheWorldFiles) {
       }
       if (o.kind == sim::ObjectKind::kGoal) {
         ++goals;
-        // A goal stands on the floor: its highest point is its height (z_mm is its middle).
-        EXPECT_EQ(std::lround(o.top_mm), kSimLabConfig.goal_height_mm) << name;
+        // A goal stands on the floor; its highest part is the roof on top of its walls.
+        goal_top_mm[p.object] = std::max(goal_top_mm[p.object], p.z_mm + p.sz_mm);
       }
       if (o.kind == sim::ObjectKind::kBeacon) {
         double lo = 1e9, hi = -1e9;
@@ -50,6 +52,8 @@ TEST(RobotConfig, ObjectSizesAreTheWorldFiles) {
         EXPECT_EQ(std::lround(hi - lo), kSimLabConfig.beacon_height_mm) << name;
       }
     }
+    for (const auto& [object, top_mm] : goal_top_mm)
+      EXPECT_EQ(std::lround(top_mm), kSimLabConfig.goal_height_mm) << name << " goal " << object;
     EXPECT_GE(balls, 1) << name;
     EXPECT_GE(beacons, 1) << name;
     if (std::string(name) == "lab") {

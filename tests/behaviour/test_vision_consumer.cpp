@@ -158,12 +158,18 @@ TEST(VisionConsumer, ConfigurationReachesThePipeline) {
   EXPECT_EQ(c->params().objects.ball_diameter_mm, kLabBallDiameterMm);
   EXPECT_EQ(c->params().objects.beacon_height_mm, kLabBeaconColourHeightMm);
   EXPECT_EQ(c->params().objects.goal_height_mm, kLabGoalHeightMm);
-  // A bigger ball at the same pixel size is farther away.
+  // The ball's distance is where the ray through its centre meets the height of the ball's centre
+  // (vision/objects): a higher camera puts the same ball farther away, a bigger ball (centre
+  // higher up) nearer.
   const auto frame = synthetic_frame(7);
+  auto tall = std::make_unique<VisionConsumer>(
+      &synthetic_cube(), RobotFieldConfig{2 * kSimErs7BodyHeightMm, kLabBallDiameterMm,
+                                          kLabBeaconColourHeightMm, kLabGoalHeightMm});
   auto big = std::make_unique<VisionConsumer>(
       &synthetic_cube(), RobotFieldConfig{kSimErs7BodyHeightMm, 2 * kLabBallDiameterMm,
                                           kLabBeaconColourHeightMm, kLabGoalHeightMm});
   ASSERT_EQ(c->process(frame.view, kStamp, snapshot(0, 0)), vision::FrameStatus::kOk);
+  ASSERT_EQ(tall->process(frame.view, kStamp, snapshot(0, 0)), vision::FrameStatus::kOk);
   ASSERT_EQ(big->process(frame.view, kStamp, snapshot(0, 0)), vision::FrameStatus::kOk);
   auto ball_distance = [](const vision::FrameResult& r) {
     for (int i = 0; i < r.objects.count; ++i)
@@ -171,7 +177,9 @@ TEST(VisionConsumer, ConfigurationReachesThePipeline) {
     return -1;
   };
   ASSERT_GT(ball_distance(c->result()), 0);
-  EXPECT_GT(ball_distance(big->result()), ball_distance(c->result()) * 3 / 2);
+  EXPECT_GT(ball_distance(tall->result()), ball_distance(c->result()) * 6 / 5);
+  EXPECT_GT(ball_distance(big->result()), 0);
+  EXPECT_LT(ball_distance(big->result()), ball_distance(c->result()));
   // Refused configurations leave the vision defaults.
   const RobotFieldConfig bad[] = {{0, 84, 200, 300}, {95, -1, 200, 300}, {2000, 84, 200, 300},
                                   {95, 84, 200, INT_MAX}};

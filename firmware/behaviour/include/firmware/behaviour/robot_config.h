@@ -10,7 +10,8 @@
 //    is an unsourced placeholder. To be replaced by the motion module's standing posture.
 //  - Field objects: the simulator's world files (host_sim/scenarios/*.json, the paper's
 //    four-legged-league field): ball radius_mm 42 (all three scenarios), beacons with two 100 mm
-//    colour bands above a 200 mm white base, goals height_mm 300 (lab). tests/behaviour checks
+//    colour bands above a 200 mm white base, goals height_mm 300 (lab) under the
+//    simulator's 20 mm roof (host_sim/src/world.cpp add_goal): 320 mm to the top. tests/behaviour checks
 //    these constants against the shipped scenarios, so a world-file change cannot go unnoticed.
 // Units: mm. Memory: none.
 #ifndef AIBO_FIRMWARE_BEHAVIOUR_ROBOT_CONFIG_H
@@ -25,7 +26,7 @@ namespace aibo::behaviour {
 inline constexpr std::int32_t kSimErs7BodyHeightMm = 95;
 inline constexpr std::int32_t kLabBallDiameterMm = 84;        // 2 x radius_mm 42
 inline constexpr std::int32_t kLabBeaconColourHeightMm = 200;  // 2 bands x 100 mm
-inline constexpr std::int32_t kLabGoalHeightMm = 300;
+inline constexpr std::int32_t kLabGoalHeightMm = 320;  // 300 mm walls + 20 mm roof
 
 struct RobotFieldConfig {
   std::int32_t body_height_mm;
