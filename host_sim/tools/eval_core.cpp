@@ -291,7 +291,7 @@ v::FrameStatus run_pipeline_timed(const SimFrame& f, const v::DefaultCube& cube,
     const auto t3 = clk::now();
     v::recognise_objects(ws.regions, view.width, view.height, cam, hz, p.objects, *objects);
     const auto t4 = clk::now();
-    v::detect_lines(ws.labels, cam, hz, p.lines, *lines);
+    v::detect_lines(ws.labels, &view, cam, hz, p.lines, *lines);
     const auto t5 = clk::now();
     t->segment_us += us(t0, t1);
     t->regions_us += us(t1, t2);
@@ -673,10 +673,36 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
                    p.feature, p.circle ? " circle" : "", p.pts.front().u, p.pts.front().v,
                    p.pts.back().u, p.pts.back().v, p.length_px(), p.half_width_px.front(),
                    p.white_fraction, p.detectable() ? " detectable" : "");
-    for (const ReportedLine& l : lines)
-      std::fprintf(stderr, "  reported %s: (%.1f,%.1f)-(%.1f,%.1f)\n", l.border ? "border" : "line",
-                   l.x0, l.y0, l.x1, l.y1);
-    for (int m : ls.missed_pieces) std::fprintf(stderr, "  missed piece %d\n", m);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const ReportedLine& l = lines[k];
+      const v::FieldLine& fl = res.lines.lines[k];
+      std::fprintf(stderr, "  reported %s: (%.1f,%.1f)-(%.1f,%.1f), %d points, rms %.2f px\n",
+                   l.border ? "border" : "line", l.x0, l.y0, l.x1, l.y1, fl.points,
+                   fl.residual_q4 / 16.0);
+    }
+    if (std::getenv("AIBO_EVAL_DEBUG_COL") != nullptr) {
+      std::fprintf(stderr, "  edges:");
+      for (int k = 0; k < res.lines.edge_count; ++k)
+        std::fprintf(stderr, " %d:(%d,%d)%c", res.lines.edges[k].scan, res.lines.edges[k].x_q4 / 16,
+                     res.lines.edges[k].y_q4 / 16,
+                     res.lines.edges[k].type == v::LineType::kBorder ? 'b' : 'l');
+      std::fprintf(stderr, "\n");
+    }
+    for (int m : ls.missed_pieces) {
+      std::fprintf(stderr, "  missed piece %d\n", m);
+      if (std::getenv("AIBO_EVAL_DEBUG_COL") == nullptr) continue;
+      const TruthLinePiece& mp = pieces[static_cast<std::size_t>(m)];
+      const Pt q = mp.pts[mp.pts.size() / 2];
+      const int x = static_cast<int>(std::lround(q.u)), yc = static_cast<int>(std::lround(q.v));
+      if (x < 0 || x >= sim::kImageWidth) continue;
+      std::fprintf(stderr, "    column x=%d around y=%d (y: Y seg truth)\n    ", x, yc);
+      for (int y = std::min(sim::kImageHeight - 1, yc + 10); y >= std::max(0, yc - 10); --y) {
+        const std::size_t pi = static_cast<std::size_t>(y * sim::kImageWidth + x);
+        std::fprintf(stderr, "%d:%d %d %d  ", y, f.openr[static_cast<std::size_t>(y * hal::openr::kRowStride + x)],
+                     seg[pi], f.truth.labels[pi]);
+      }
+      std::fprintf(stderr, "\n");
+    }
     for (const TruthJunction& j : junctions)
       if (j.in_view) std::fprintf(stderr, "  truth junction %d/%d at (%.1f,%.1f)\n", j.feature_a, j.feature_b, j.p.u, j.p.v);
     for (const ReportedJunction& j : rj)

@@ -220,6 +220,80 @@ TEST(Lines, WideGreenWhiteGreenRunIsTheBorderAndBlurredLinesCount) {
   EXPECT_EQ(detect_lines(*thin, cam, hz, bad, *out), LineStatus::kBadParams);
 }
 
+TEST(Lines, AThinLineLabelledGreenIsFoundByItsLuminance) {
+  // A far line thinner than a pixel: the cube labels its pixels green, but they are much brighter
+  // than the carpet. Only the Y band tells; the labels alone show carpet.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(0);
+  std::vector<std::uint8_t> luma(208 * 160, 50);
+  for (int x = 0; x < 208; ++x) luma[90 * 208 + x] = 95;  // 90 % above the carpet's 50
+  YCbCrFrame yuv{luma.data(), luma.data(), luma.data(), 208, 160, 208, false};
+  auto out = std::make_unique<LineResult>();
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, &yuv, cam, hz, LineParams{}, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);
+  EXPECT_EQ(out->lines[0].type, LineType::kFieldLine);
+  EXPECT_NEAR(out->lines[0].mean_y_q4 / 16.0, 90.5, 0.5);
+  EXPECT_GE(out->lines[0].points, 40);
+  ASSERT_EQ(detect_lines(*img, nullptr, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_EQ(out->line_count, 0);
+  // A bump of 30 % (below min_line_contrast_pct) or of 10 levels is carpet texture, not paint.
+  for (int x = 0; x < 208; ++x) luma[90 * 208 + x] = 65;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_EQ(out->line_count, 0);
+  std::fill(luma.begin(), luma.end(), std::uint8_t{20});
+  for (int x = 0; x < 208; ++x) luma[90 * 208 + x] = 30;  // +50 %, but only 10 levels
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_EQ(out->line_count, 0);
+  // A Y band that does not match the labels is refused.
+  YCbCrFrame small = yuv;
+  small.width = 100;
+  EXPECT_EQ(detect_lines(*img, &small, cam, hz, LineParams{}, *out), LineStatus::kBadFrame);
+  LineParams bad;
+  bad.min_line_contrast_y = 0;
+  EXPECT_EQ(detect_lines(*img, &yuv, cam, hz, bad, *out), LineStatus::kBadParams);
+}
+
+TEST(Lines, AChainAroundACornerIsSplitIntoTwoLines) {
+  // Two lines meeting at about 30 degrees: the scan lines' edge points chain around the corner
+  // (the join tolerance allows it), the fit of the whole chain is poor, and the split at the
+  // corner gives both lines and their intersection.
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = blank_image();
+  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+  for (int x = 0; x < 208; ++x) {
+    const int yc = x < 104 ? 135 - (x * 25) / 104 : 110 + ((x - 104) * 30) / 103;
+    for (int t = 0; t < 3; ++t) img->px[yc + t][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_EQ(out->line_count, 2);
+  EXPECT_LT(angle_diff(std::atan2(out->lines[0].dir_y_q14, out->lines[0].dir_x_q14),
+                       std::atan2(-25.0, 104.0)), 0.03);
+  EXPECT_LT(angle_diff(std::atan2(out->lines[1].dir_y_q14, out->lines[1].dir_x_q14),
+                       std::atan2(30.0, 103.0)), 0.03);
+  ASSERT_EQ(out->intersection_count, 1);
+  EXPECT_NEAR(out->intersections[0].x_q4 / 16.0, 104, 3);
+  EXPECT_NEAR(out->intersections[0].y_q4 / 16.0, 110.5, 3);
+}
+
+TEST(Lines, EveryScanLineStaysInsideTheImageAtAnyRoll) {
+  // Rolls beyond 45 degrees step along x; the analytic clipping must keep every visited pixel
+  // inside the image (the address sanitizer build checks), and a line along the horizon is found.
+  auto out = std::make_unique<LineResult>();
+  for (std::int32_t roll_urad : {-1400000, -785398, -300000, 0, 300000, 785398, 1400000}) {
+    const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, roll_urad}, CameraModel{});
+    const Horizon hz = compute_horizon(cam, 208);
+    auto img = make_random(static_cast<std::uint32_t>(roll_urad + 2000000), 200);
+    ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk) << roll_urad;
+    EXPECT_LE(out->edge_count, out->scan_lines);
+    EXPECT_GT(out->scan_lines, 40);
+  }
+}
+
 TEST(Lines, BadParamsAndNoiseAreHandled) {
   const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
   const Horizon hz = compute_horizon(cam, 208);

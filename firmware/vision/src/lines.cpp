@@ -42,17 +42,17 @@ bool run_has_line_width(const CameraFrame& cam, std::int32_t x0, std::int32_t y0
   const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
   const std::int64_t bdx = static_cast<std::int64_t>(fx_mm) - ax_mm;
   const std::int64_t bdy = static_cast<std::int64_t>(fy_mm) - ay_mm;
-  // Beyond 2^30 mm (only with an absurd max_ground_range_mm) the squares could overflow: such a
-  // run is no painted line anyway.
-  constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 30;
+  // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
+  // such a run is no painted line anyway.
+  constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 28;
   if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim || bdx > kLim || bdx < -kLim ||
       bdy > kLim || bdy < -kLim)
     return false;
-  const std::int64_t run_mm =
-      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy)));
+  // run <= 2 w + 2 px, compared squared: one square root instead of two.
   const std::int64_t px_mm =
       static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bdx * bdx + bdy * bdy)));
-  return run_mm <= 2 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_mm;
+  const std::int64_t allowed_mm = 2 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_mm;
+  return dx * dx + dy * dy <= allowed_mm * allowed_mm;
 }
 
 }  // namespace
@@ -111,8 +111,58 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
   return true;
 }
 
+namespace {
+
+// Floor of n / d for d > 0.
+std::int32_t floor_div(std::int32_t n, std::int32_t d) {
+  return n >= 0 ? n / d : -((-n + d - 1) / d);
+}
+
+// Rounded n / d, halves away from zero; d != 0, |n| < 2^30.
+std::int32_t div_round32(std::int32_t n, std::int32_t d) {
+  const bool neg = (n < 0) != (d < 0);
+  const std::int32_t an = n < 0 ? -n : n, ad = d < 0 ? -d : d;
+  const std::int32_t q = (an + ad / 2) / ad;
+  return neg ? -q : q;
+}
+
+// Narrows [lo, hi] to the steps k with 0 <= c0 + k * d <= limit (Q16 positions). The scan line's
+// reference point lies within half the image diagonal of the centre (|c0| < 2^26) and |d| <= 2^16,
+// so 32-bit division suffices (64-bit division is a library call on the 32-bit CPU).
+void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_t* lo,
+                std::int32_t* hi) {
+  if (d == 0) {
+    if (c0 < 0 || c0 > limit) *hi = *lo - 1;
+    return;
+  }
+  std::int32_t a, b;
+  if (d > 0) {
+    a = -floor_div(c0, d);
+    b = floor_div(limit - c0, d);
+  } else {
+    a = -floor_div(limit - c0, -d);
+    b = floor_div(c0, -d);
+  }
+  if (a > *lo) *lo = a;
+  if (b < *hi) *hi = b;
+}
+
+// The luminance test: a pixel is as bright as paint when its Y exceeds the carpet's running
+// level g_q4 by min_line_contrast_y and by min_line_contrast_pct percent of it.
+bool brighter_than_green(std::int32_t y, std::int32_t g_q4, const LineParams& p) {
+  const std::int32_t d_q4 = y * 16 - g_q4;
+  return d_q4 >= p.min_line_contrast_y * 16 && d_q4 * 100 >= g_q4 * p.min_line_contrast_pct;
+}
+
+}  // namespace
+
 LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& hz,
                         const LineParams& p, LineResult& out) {
+  return detect_lines(img, nullptr, cam, hz, p, out);
+}
+
+LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const CameraFrame& cam,
+                        const Horizon& hz, const LineParams& p, LineResult& out) {
   out.edge_count = 0;
   out.scan_lines = 0;
   out.line_count = 0;
@@ -121,99 +171,142 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
   out.lines_truncated = false;
   if (p.scan_spacing_px < kMinScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
       p.min_border_white_px < 1 || p.min_line_points < 2 || p.max_scan_gap < 1 ||
-      p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.min_line_white_px < 0)
+      p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
+      p.min_line_white_px < 0 ||
+      p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
+      p.min_line_contrast_pct > 1000)
     return LineStatus::kBadParams;
   const std::int32_t w = img.width, h = img.height;
+  if (w < 1 || h < 1 || w > kMaxWidth || h > kMaxHeight) return LineStatus::kBadFrame;
+  if (yuv != nullptr && (yuv->y == nullptr || yuv->width != w || yuv->height != h ||
+                         yuv->row_stride < w))
+    return LineStatus::kBadFrame;
+  const std::uint8_t* const luma = yuv != nullptr ? yuv->y : nullptr;
+  const std::int32_t stride = yuv != nullptr ? yuv->row_stride : 0;
+  // Tag bytes (the first kTagPixels of the last row) are no luminance.
+  const std::int32_t tag_end = yuv != nullptr && yuv->tag_row ? hal::openr::kTagPixels : 0;
   // Scan direction: up in the world (perpendicular to the horizon); offsets along the horizon.
   const std::int32_t ux = hz.up_x_q14, uy = hz.up_y_q14;
   const std::int32_t hx = -uy, hy = ux;  // along the horizon
-  // Half the diagonal, rounded up, bounds both the offsets and the steps along a scan line.
+  const std::int32_t aux = ux < 0 ? -ux : ux, auy = uy < 0 ? -uy : uy;
+  if (aux == 0 && auy == 0) return LineStatus::kBadParams;
+  // One step moves exactly one pixel along the major axis of the up vector and a fraction (Q16,
+  // at most one pixel) along the other, so no pixel is visited twice and none is skipped.
+  const bool major_y = auy >= aux;
+  const std::int32_t step_x_q16 =
+      major_y ? static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(ux) * 65536, auy))
+              : (ux < 0 ? -65536 : 65536);
+  const std::int32_t step_y_q16 =
+      major_y ? (uy < 0 ? -65536 : 65536)
+              : static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(uy) * 65536, aux));
+  const std::int32_t limit_x_q16 = w * 65536 - 1;
+  const std::int32_t limit_y_q16 = h * 65536 - 1;
+  // Half the diagonal, rounded up, bounds the offsets of scan lines that can meet the image.
   const std::int32_t half =
       static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(w * w + h * h))) / 2 + 2;
-  const std::int64_t cx = static_cast<std::int64_t>(w) * kOneQ14 / 2;
-  const std::int64_t cy = static_cast<std::int64_t>(h) * kOneQ14 / 2;
   std::int32_t scan = 0;
   for (std::int32_t s = -half; s <= half && scan < kMaxScanLines; s += p.scan_spacing_px, ++scan) {
+    // The scan line's point nearest the image centre (Q16, |.| < 2^25), moved along the scan
+    // line to the centre of a pixel on its major axis (a move of at most half a pixel: the
+    // product below stays under 2^29).
+    const std::int32_t px_q16 = w * 32768 + s * hx * 4;
+    const std::int32_t py_q16 = h * 32768 + s * hy * 4;
+    std::int32_t x0_q16, y0_q16;
+    if (major_y) {
+      y0_q16 = floor_div(py_q16, 65536) * 65536 + 32768;
+      x0_q16 = px_q16 + div_round32((y0_q16 - py_q16) * ux, uy);
+    } else {
+      x0_q16 = floor_div(px_q16, 65536) * 65536 + 32768;
+      y0_q16 = py_q16 + div_round32((x0_q16 - px_q16) * uy, ux);
+    }
+    // Steps k (positions p0 + k * step) inside the image: the scan line clipped analytically.
+    std::int32_t k_lo = -2 * half, k_hi = 2 * half;
+    clip_steps(x0_q16, step_x_q16, limit_x_q16, &k_lo, &k_hi);
+    clip_steps(y0_q16, step_y_q16, limit_y_q16, &k_lo, &k_hi);
+    if (k_lo > k_hi) continue;
+    // From here on every position is inside the image: below 2^24 in Q16.
+    std::int32_t fx = x0_q16 + k_lo * step_x_q16;
+    std::int32_t fy = y0_q16 + k_lo * step_y_q16;
+    std::int32_t left = k_hi - k_lo + 1;  // pixels still to visit
     std::int32_t green = 0;
-    bool done = false;
-    // Walk from the bottom (t = -half, up vector points up) to the top, one pixel per step.
-    std::int32_t prev_x = -1, prev_y = -1;
-    for (std::int32_t t = -half; t <= half && !done; ++t) {
-      const std::int64_t fx =
-          cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t) * ux;
-      const std::int64_t fy =
-          cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t) * uy;
-      if (fx < 0 || fy < 0) continue;
-      const std::int32_t x = static_cast<std::int32_t>(fx >> 14),
-                         y = static_cast<std::int32_t>(fy >> 14);
-      if (x >= w || y >= h || (x == prev_x && y == prev_y)) continue;
-      const std::int32_t prev_below_x = prev_x < 0 ? x : prev_x;
-      const std::int32_t prev_below_y = prev_y < 0 ? y : prev_y;
-      prev_x = x;
-      prev_y = y;
+    std::int32_t green_y_q4 = 0;  // the carpet's running luminance along this scan line (Q4)
+    std::int32_t below_x = fx >> 16, below_y = fy >> 16;
+    while (left > 0) {
+      const std::int32_t x = fx >> 16, y = fy >> 16;
       const std::uint8_t l = img.px[y][x];
-      if (l == kGreen) {
+      // Whether the carpet's level is known well enough to call a pixel brighter than it.
+      const bool lum_ref = luma != nullptr && green >= p.min_green_px;
+      if (l == kGreen &&
+          !(lum_ref && brighter_than_green(luma[y * stride + x], green_y_q4, p))) {
+        const std::int32_t y16 = luma != nullptr ? luma[y * stride + x] * 16 : 0;
+        green_y_q4 = green == 0 ? y16 : (3 * green_y_q4 + y16) / 4;
         ++green;
+        below_x = x;
+        below_y = y;
+        fx += step_x_q16;
+        fy += step_y_q16;
+        --left;
         continue;
       }
-      if ((l != kWhite && l != kUnknown) || green < p.min_green_px) {
+      if ((l != kWhite && l != kUnknown && l != kGreen) || green < p.min_green_px) {
         green = 0;
+        below_x = x;
+        below_y = y;
+        fx += step_x_q16;
+        fy += step_y_q16;
+        --left;
         continue;
       }
-      // Green -> white: measure the run of white (and of unknown: the optics blur mixes a thin
-      // line's pixels with the carpet, and those mixed pixels are no colour class) and what lies
-      // beyond it.
-      std::int32_t white = 0, run = 0;
+      // Green -> white: measure the run of white, of unknown (the optics blur mixes a thin line's
+      // pixels with the carpet, and those mixed pixels are no colour class) and of carpet-labelled
+      // pixels brighter than the carpet (a far line thinner than a pixel), and what lies beyond.
+      std::int32_t white = 0, bright = 0, run = 0;
       std::uint8_t beyond = 0xff;  // 0xff: the image ends
-      std::int32_t lx = x, ly = y;
-      std::int32_t lx_last = x, ly_last = y;  // the last white pixel of the run
-      for (std::int32_t t2 = t; t2 <= half; ++t2) {
-        const std::int64_t gx =
-            cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t2) * ux;
-        const std::int64_t gy =
-            cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t2) * uy;
-        if (gx < 0 || gy < 0) break;
-        const std::int32_t qx = static_cast<std::int32_t>(gx >> 14),
-                           qy = static_cast<std::int32_t>(gy >> 14);
-        if (qx >= w || qy >= h) break;
-        if (qx == lx && qy == ly && t2 != t) continue;
-        lx = qx;
-        ly = qy;
+      std::int32_t last_x = x, last_y = y;  // the last pixel of the run
+      while (left > 0) {
+        const std::int32_t qx = fx >> 16, qy = fy >> 16;
         const std::uint8_t q = img.px[qy][qx];
-        if (q != kWhite && q != kUnknown) {
+        const bool lit = lum_ref && (q != kUnknown || qy != h - 1 || qx >= tag_end) &&
+                         brighter_than_green(luma[qy * stride + qx], green_y_q4, p);
+        if (q != kWhite && q != kUnknown && !(q == kGreen && lit)) {
           beyond = q;
           break;
         }
         if (q == kWhite) ++white;
+        if (q == kWhite || lit) ++bright;
         ++run;
-        lx_last = qx;
-        ly_last = qy;
+        last_x = qx;
+        last_y = qy;
+        fx += step_x_q16;
+        fy += step_y_q16;
+        --left;
       }
       LineType type;
-      if (beyond == kGreen && run <= p.max_line_width_px && white >= p.min_line_white_px &&
-          run_has_line_width(cam, x, y, lx_last, ly_last, prev_below_x, prev_below_y, p)) {
+      if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
+          run_has_line_width(cam, x, y, last_x, last_y, below_x, below_y, p)) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
         // a wall seen with the floor behind or the carpet beyond its top): the border.
         type = LineType::kBorder;
       } else {
+        // No edge: go on from the pixel beyond the run, which starts a new stretch of carpet.
         green = 0;
+        below_x = last_x;
+        below_y = last_y;
         continue;
       }
       const std::int32_t ex = x * 16 + 8, ey = y * 16 + 8;
       // Filter: edges of interest lie on the floor, below the horizon.
-      if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) {
-        done = true;
-        break;
+      if (!hz.valid || height_above_horizon_q4(hz, w, ex, ey) <= 0) {
+        EdgePoint& e = out.edges[out.edge_count++];
+        e.x_q4 = ex;
+        e.y_q4 = ey;
+        e.scan = static_cast<std::int16_t>(scan);
+        e.type = type;
+        e.reserved = 0;
       }
-      EdgePoint& e = out.edges[out.edge_count++];
-      e.x_q4 = ex;
-      e.y_q4 = ey;
-      e.scan = static_cast<std::int16_t>(scan);
-      e.type = type;
-      e.reserved = 0;
-      done = true;
+      break;  // the first edge ends the scan line (paper III-B)
     }
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);
@@ -269,28 +362,67 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
     }
   }
 
-  // Fit each long enough chain.
+  // Fit each long enough chain. A chain that turns a corner (two lines meeting at a small angle
+  // in the image, which the join tolerance lets through) fits badly: it is split at the member
+  // farthest from the chord between its ends and each part is fitted again (split-and-fit).
   for (int k = 0; k < ch.n; ++k) {
     const Chain& c = ch.c[k];
     if (c.count < p.min_line_points) continue;
-    std::int32_t xs[kMaxEdgePoints], ys[kMaxEdgePoints];
-    for (int m = 0; m < c.count; ++m) {
-      xs[m] = out.edges[c.members[m]].x_q4;
-      ys[m] = out.edges[c.members[m]].y_q4;
+    struct Range {
+      std::int16_t first, last;  // member indices, inclusive
+    };
+    Range stack[kMaxSplitRanges];
+    int depth = 0;
+    stack[depth++] = Range{0, static_cast<std::int16_t>(c.count - 1)};
+    while (depth > 0) {
+      const Range r = stack[--depth];
+      const int n = r.last - r.first + 1;
+      if (n < p.min_line_points) continue;
+      std::int32_t xs[kMaxEdgePoints], ys[kMaxEdgePoints];
+      for (int m = 0; m < n; ++m) {
+        xs[m] = out.edges[c.members[r.first + m]].x_q4;
+        ys[m] = out.edges[c.members[r.first + m]].y_q4;
+      }
+      FieldLine fl{};
+      const bool fitted = fit_line(xs, ys, n, &fl);
+      if (!fitted || fl.residual_q4 > p.max_residual_q4) {
+        if (!fitted || n < 2 * p.min_line_points - 1) continue;
+        // Q4 coordinates below 2^13: the cross products stay below 2^28.
+        const std::int32_t ax = xs[0], ay = ys[0];
+        const std::int32_t bx = xs[n - 1] - ax, by = ys[n - 1] - ay;
+        int split = -1;
+        std::int32_t far = -1;
+        for (int m = 1; m < n - 1; ++m) {
+          std::int32_t cr = (xs[m] - ax) * by - (ys[m] - ay) * bx;
+          if (cr < 0) cr = -cr;
+          if (cr > far) {
+            far = cr;
+            split = m;
+          }
+        }
+        if (split < 0) continue;
+        if (depth + 2 > kMaxSplitRanges) {
+          out.lines_truncated = true;
+          continue;
+        }
+        // The corner point belongs to both parts. The later part is pushed first so that lines
+        // come out in scan order.
+        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split), r.last};
+        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split)};
+        continue;
+      }
+      if (out.line_count >= kMaxLines) {
+        out.lines_truncated = true;
+        continue;
+      }
+      fl.type = c.type;
+      fl.on_ground = pixel_to_ground(cam, fl.x0_q4, fl.y0_q4, p.max_ground_range_mm,
+                                     &fl.ground_x0_mm, &fl.ground_y0_mm) &&
+                     pixel_to_ground(cam, fl.x1_q4, fl.y1_q4, p.max_ground_range_mm,
+                                     &fl.ground_x1_mm, &fl.ground_y1_mm);
+      if (!fl.on_ground) fl.ground_x0_mm = fl.ground_y0_mm = fl.ground_x1_mm = fl.ground_y1_mm = 0;
+      out.lines[out.line_count++] = fl;
     }
-    FieldLine fl{};
-    if (!fit_line(xs, ys, c.count, &fl) || fl.residual_q4 > p.max_residual_q4) continue;
-    if (out.line_count >= kMaxLines) {
-      out.lines_truncated = true;
-      continue;
-    }
-    fl.type = c.type;
-    fl.on_ground = pixel_to_ground(cam, fl.x0_q4, fl.y0_q4, p.max_ground_range_mm, &fl.ground_x0_mm,
-                                   &fl.ground_y0_mm) &&
-                   pixel_to_ground(cam, fl.x1_q4, fl.y1_q4, p.max_ground_range_mm, &fl.ground_x1_mm,
-                                   &fl.ground_y1_mm);
-    if (!fl.on_ground) fl.ground_x0_mm = fl.ground_y0_mm = fl.ground_x1_mm = fl.ground_y1_mm = 0;
-    out.lines[out.line_count++] = fl;
   }
 
   // Intersections of pairs at a large enough angle, inside the image plus a margin.

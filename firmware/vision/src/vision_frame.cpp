@@ -45,7 +45,7 @@ FrameStatus run_pipeline(const YCbCrFrame& f, const CameraPose& pose, const Defa
   if (!out.horizon.valid) out.flags |= kNoHorizon;
 
   recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects);
-  if (detect_lines(ws.labels, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
+  if (detect_lines(ws.labels, &f, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
     clear_result(out);
     out.status = FrameStatus::kBadParams;
     return out.status;

@@ -36,7 +36,15 @@ inline constexpr int kMaxEdgePoints = kMaxScanLines;
 // view); 16 leaves room for noise chains.
 inline constexpr int kMaxChains = 16;
 inline constexpr int kMaxLines = 8;
+// Pending parts of one chain while it is split at corners: each split pushes two parts and pops
+// one, so a chain of n points needs at most n / (min_line_points - 1) + 1 entries; 16 covers the
+// longest chain (136 points) split into lines of at least 9 points, or any chain of 45 points at
+// the minimum of 4. Beyond that the part is dropped and lines_truncated is set.
+inline constexpr int kMaxSplitRanges = 16;
 inline constexpr int kMaxIntersections = kMaxLines * (kMaxLines - 1) / 2;  // every pair
+
+// Largest accepted line_width_mm: keeps the squared floor-width comparison inside 64 bits.
+inline constexpr std::int32_t kMaxLineWidthMm = 1 << 24;
 
 enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
@@ -50,11 +58,18 @@ struct LineParams {
   std::int32_t line_width_mm = 25;
   // White pixels a field line's run must hold; the rest may be unknown (blur-mixed) pixels.
   std::int32_t min_line_white_px = 1;
+  // Luminance test (only with the frame's Y band): a carpet-labelled or unknown pixel counts as
+  // paint when its Y exceeds the carpet's running level along the scan line by at least
+  // min_line_contrast_y and by min_line_contrast_pct percent of that level. A far line thinner
+  // than a pixel is blurred into carpet-coloured pixels that the cube labels green, yet they are
+  // still far brighter than the carpet (lab: carpet Y 45-57, such a line 75-110, paint 130-160).
+  std::int32_t min_line_contrast_y = 16;
+  std::int32_t min_line_contrast_pct = 40;
   std::int32_t min_border_white_px = 4;
   std::int32_t join_tolerance_q4 = 3 * 16;
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
   std::int32_t min_line_points = 4;
-  std::int32_t max_residual_q4 = 24;                  // 1.5 px RMS
+  std::int32_t max_residual_q4 = 16;                  // 1 px RMS
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   std::int32_t intersection_margin_px = 16;
   std::int32_t max_ground_range_mm = 6000;
@@ -100,12 +115,16 @@ struct LineResult {
   bool lines_truncated;
 };
 
-enum class LineStatus : std::uint8_t { kOk = 0, kBadParams = 1 };
+// kBadFrame: a label image of no or oversized dimensions, or a Y band that does not match it.
+enum class LineStatus : std::uint8_t { kOk = 0, kBadParams = 1, kBadFrame = 2 };
 
 // Least-squares line through points (Q4): the orthogonal fit shared by the detector and its tests.
 // Returns false for fewer than two distinct points.
 bool fit_line(const std::int32_t* x_q4, const std::int32_t* y_q4, std::int32_t n, FieldLine* out);
 
+// yuv: the frame the labels came from, for the luminance test; nullptr scans the labels alone.
+LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const CameraFrame& cam,
+                        const Horizon& horizon, const LineParams& params, LineResult& out);
 LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& horizon,
                         const LineParams& params, LineResult& out);
 
