@@ -55,6 +55,117 @@ bool run_has_line_width(const CameraFrame& cam, std::int32_t x0, std::int32_t y0
   return dx * dx + dy * dy <= allowed_mm * allowed_mm;
 }
 
+// One scan line being walked: position (Q16) and step, pixels left.
+struct Walk {
+  std::int32_t fx, fy, step_x, step_y, left;
+};
+
+// The luminance test: Y (Q4) brighter than the carpet's level g_q4 by contrast_q4 and by
+// contrast_pct percent of it. g_q4 below 2^12, contrast_pct at most 1000: products below 2^24.
+inline bool brighter(std::int32_t y_q4, std::int32_t g_q4, std::int32_t contrast_q4,
+                     std::int32_t contrast_pct) {
+  const std::int32_t d = y_q4 - g_q4;
+  return d >= contrast_q4 && d * 100 >= g_q4 * contrast_pct;
+}
+
+struct ScanRun {
+  std::int32_t white, bright, pixels;  // white-labelled, white or brighter than carpet, all
+  std::int32_t last_x, last_y;         // the run's last pixel
+  std::uint8_t beyond;                 // label after the run, 0xff: the image ends
+  Walk at;                             // the walk, moved to the pixel beyond the run
+};
+
+// Walks a run of white, of unknown (the optics blur mixes a thin line's pixels with the carpet,
+// and those mixed pixels are no colour class) and of carpet-labelled pixels brighter than the
+// carpet (a far line thinner than a pixel), from the walk's position; stops on the first pixel
+// beyond it. Kept out of line: the carpet loop around it keeps its registers.
+__attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_t* luma,
+                                        std::int32_t stride, std::int32_t tag_end,
+                                        std::int32_t g_q4, const LineParams& p, Walk wk,
+                                        ScanRun& r) {
+  const std::int32_t last_row = img.height - 1;
+  const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
+  r.white = r.bright = r.pixels = 0;
+  r.beyond = 0xff;
+  r.last_x = wk.fx >> 16;
+  r.last_y = wk.fy >> 16;
+  while (wk.left > 0) {
+    const std::int32_t qx = wk.fx >> 16, qy = wk.fy >> 16;
+    const std::uint8_t q = img.px[qy][qx];
+    const bool lit = luma != nullptr && (q != kUnknown || qy != last_row || qx >= tag_end) &&
+                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4,
+                              p.min_line_contrast_pct);
+    if (q != kWhite && q != kUnknown && !(q == kGreen && lit)) {
+      r.beyond = q;
+      break;
+    }
+    if (q == kWhite) ++r.white;
+    if (q == kWhite || lit) ++r.bright;
+    ++r.pixels;
+    r.last_x = qx;
+    r.last_y = qy;
+    wk.fx += wk.step_x;
+    wk.fy += wk.step_y;
+    --wk.left;
+  }
+  r.at = wk;
+}
+
+// What the carpet walk needs, gathered so that it runs in registers.
+struct CarpetTest {
+  const LabelImage* img;
+  const std::uint8_t* luma;  // nullptr: labels only
+  std::int32_t stride, min_green, contrast_q4, contrast_pct;
+};
+
+// Walks carpet from the walk's position until a run can start: a white or unknown pixel after at
+// least min_green carpet pixels, or a carpet-labelled pixel brighter than the carpet's running
+// level. Returns false when the walk reaches stop_left first; otherwise the walk stands on the
+// run's first pixel and *green_y_q4 holds the carpet's level. Out of line for the same reason as
+// walk_run: this loop is where the time goes and keeps everything in registers.
+__attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
+                                        std::int32_t* green_y_q4) {
+  const LabelImage& img = *ct.img;
+  const std::uint8_t* const luma = ct.luma;
+  const std::int32_t stride = ct.stride, min_green = ct.min_green;
+  const std::int32_t contrast_q4 = ct.contrast_q4, contrast_pct = ct.contrast_pct;
+  const std::int32_t sx = io.step_x, sy = io.step_y;
+  std::int32_t fx = io.fx, fy = io.fy, left = io.left;
+  std::int32_t green = 0, g_q4 = 0;
+  bool found = false;
+  while (left > stop_left) {
+    const std::int32_t x = fx >> 16, y = fy >> 16;
+    const std::uint8_t l = img.px[y][x];
+    if (l == kGreen) {
+      if (luma == nullptr) {
+        ++green;
+      } else {
+        const std::int32_t y16 = luma[y * stride + x] * 16;
+        if (green >= min_green && brighter(y16, g_q4, contrast_q4, contrast_pct)) {
+          found = true;
+          break;
+        }
+        // Non-negative sum: the shift is a division by 4.
+        g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
+        ++green;
+      }
+    } else if ((l == kWhite || l == kUnknown) && green >= min_green) {
+      found = true;
+      break;
+    } else {
+      green = 0;
+    }
+    fx += sx;
+    fy += sy;
+    --left;
+  }
+  io.fx = fx;
+  io.fy = fy;
+  io.left = left;
+  *green_y_q4 = g_q4;
+  return found;
+}
+
 }  // namespace
 
 bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, FieldLine* out) {
@@ -147,13 +258,6 @@ void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_
   if (b < *hi) *hi = b;
 }
 
-// The luminance test: a pixel is as bright as paint when its Y exceeds the carpet's running
-// level g_q4 by min_line_contrast_y and by min_line_contrast_pct percent of it.
-bool brighter_than_green(std::int32_t y, std::int32_t g_q4, const LineParams& p) {
-  const std::int32_t d_q4 = y * 16 - g_q4;
-  return d_q4 >= p.min_line_contrast_y * 16 && d_q4 * 100 >= g_q4 * p.min_line_contrast_pct;
-}
-
 }  // namespace
 
 LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& hz,
@@ -169,7 +273,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   out.intersection_count = 0;
   out.chains_truncated = false;
   out.lines_truncated = false;
-  if (p.scan_spacing_px < kMinScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
+  if (p.scan_spacing_px < kMinScanSpacingPx || p.scan_spacing_px > kMaxScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
       p.min_border_white_px < 1 || p.min_line_points < 2 || p.max_scan_gap < 1 ||
       p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
       p.min_line_white_px < 0 ||
@@ -185,6 +289,14 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   const std::int32_t stride = yuv != nullptr ? yuv->row_stride : 0;
   // Tag bytes (the first kTagPixels of the last row) are no luminance.
   const std::int32_t tag_end = yuv != nullptr && yuv->tag_row ? hal::openr::kTagPixels : 0;
+  const CarpetTest carpet{&img, luma, stride, p.min_green_px, p.min_line_contrast_y * 16,
+                          p.min_line_contrast_pct};
+  // See the horizon cut below: 2 x (0.5 px + 0.5 px x the horizon's slope), Q4, plus a pixel.
+  const std::int32_t slope_q4 =
+      hz.valid ? (hz.v_at_right_q4 > hz.v_at_left_q4 ? hz.v_at_right_q4 - hz.v_at_left_q4
+                                                     : hz.v_at_left_q4 - hz.v_at_right_q4) / w
+               : 0;
+  const std::int32_t horizon_margin_q4 = 32 + slope_q4;
   // Scan direction: up in the world (perpendicular to the horizon); offsets along the horizon.
   const std::int32_t ux = hz.up_x_q14, uy = hz.up_y_q14;
   const std::int32_t hx = -uy, hy = ux;  // along the horizon
@@ -225,62 +337,40 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     clip_steps(y0_q16, step_y_q16, limit_y_q16, &k_lo, &k_hi);
     if (k_lo > k_hi) continue;
     // From here on every position is inside the image: below 2^24 in Q16.
-    std::int32_t fx = x0_q16 + k_lo * step_x_q16;
-    std::int32_t fy = y0_q16 + k_lo * step_y_q16;
-    std::int32_t left = k_hi - k_lo + 1;  // pixels still to visit
-    std::int32_t green = 0;
+    const std::int32_t total = k_hi - k_lo + 1;
+    std::int32_t fx = x0_q16 + k_lo * step_x_q16, fy = y0_q16 + k_lo * step_y_q16;
+    // Edges above the horizon are dropped, so the search for one ends where the scan line passes
+    // the horizon (the run of an edge found below it may go on beyond). The height above the
+    // horizon is linear along the scan line; the pixel centres stray from the line by half a
+    // pixel in x and y, so the cut is made horizon_margin_q4 (twice that error) beyond the crossing and
+    // the exact test per edge below decides.
+    std::int32_t stop_left = 0;  // the search ends with this many pixels left
+    if (hz.valid && total > 1) {
+      const std::int32_t h0_q4 = height_above_horizon_q4(hz, w, fx >> 12, fy >> 12);
+      const std::int32_t h1_q4 = height_above_horizon_q4(
+          hz, w, (fx + (total - 1) * step_x_q16) >> 12, (fy + (total - 1) * step_y_q16) >> 12);
+      if (h1_q4 > h0_q4) {
+        // |h| <= 10^6 (clamped), total <= 2^9: the product stays below 2^31. Steps up to count
+        // (rounded up) are at most the margin above the horizon.
+        const std::int32_t need_q4 = horizon_margin_q4 - h0_q4;
+        const std::int32_t count =
+            need_q4 < 0 ? 0 : need_q4 * (total - 1) / (h1_q4 - h0_q4) + 1;
+        if (count < total) stop_left = total - count;
+      }
+    }
+    Walk wk{fx, fy, step_x_q16, step_y_q16, total};
     std::int32_t green_y_q4 = 0;  // the carpet's running luminance along this scan line (Q4)
-    std::int32_t below_x = fx >> 16, below_y = fy >> 16;
-    while (left > 0) {
-      const std::int32_t x = fx >> 16, y = fy >> 16;
-      const std::uint8_t l = img.px[y][x];
-      // Whether the carpet's level is known well enough to call a pixel brighter than it.
-      const bool lum_ref = luma != nullptr && green >= p.min_green_px;
-      if (l == kGreen &&
-          !(lum_ref && brighter_than_green(luma[y * stride + x], green_y_q4, p))) {
-        const std::int32_t y16 = luma != nullptr ? luma[y * stride + x] * 16 : 0;
-        green_y_q4 = green == 0 ? y16 : (3 * green_y_q4 + y16) / 4;
-        ++green;
-        below_x = x;
-        below_y = y;
-        fx += step_x_q16;
-        fy += step_y_q16;
-        --left;
-        continue;
-      }
-      if ((l != kWhite && l != kUnknown && l != kGreen) || green < p.min_green_px) {
-        green = 0;
-        below_x = x;
-        below_y = y;
-        fx += step_x_q16;
-        fy += step_y_q16;
-        --left;
-        continue;
-      }
-      // Green -> white: measure the run of white, of unknown (the optics blur mixes a thin line's
-      // pixels with the carpet, and those mixed pixels are no colour class) and of carpet-labelled
-      // pixels brighter than the carpet (a far line thinner than a pixel), and what lies beyond.
-      std::int32_t white = 0, bright = 0, run = 0;
-      std::uint8_t beyond = 0xff;  // 0xff: the image ends
-      std::int32_t last_x = x, last_y = y;  // the last pixel of the run
-      while (left > 0) {
-        const std::int32_t qx = fx >> 16, qy = fy >> 16;
-        const std::uint8_t q = img.px[qy][qx];
-        const bool lit = lum_ref && (q != kUnknown || qy != h - 1 || qx >= tag_end) &&
-                         brighter_than_green(luma[qy * stride + qx], green_y_q4, p);
-        if (q != kWhite && q != kUnknown && !(q == kGreen && lit)) {
-          beyond = q;
-          break;
-        }
-        if (q == kWhite) ++white;
-        if (q == kWhite || lit) ++bright;
-        ++run;
-        last_x = qx;
-        last_y = qy;
-        fx += step_x_q16;
-        fy += step_y_q16;
-        --left;
-      }
+    while (seek_run(carpet, wk, stop_left, &green_y_q4)) {
+      const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
+      // The pixel before the run along the scan line (the run's first pixel at the image edge).
+      const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
+      const std::int32_t below_y = wk.left == total ? y : (wk.fy - wk.step_y) >> 16;
+      ScanRun r;
+      walk_run(img, luma, stride, tag_end, green_y_q4, p, wk, r);
+      wk = r.at;
+      const std::int32_t white = r.white, bright = r.bright, run = r.pixels;
+      const std::int32_t last_x = r.last_x, last_y = r.last_y;
+      const std::uint8_t beyond = r.beyond;
       LineType type;
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
           run_has_line_width(cam, x, y, last_x, last_y, below_x, below_y, p)) {
@@ -291,9 +381,6 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         type = LineType::kBorder;
       } else {
         // No edge: go on from the pixel beyond the run, which starts a new stretch of carpet.
-        green = 0;
-        below_x = last_x;
-        below_y = last_y;
         continue;
       }
       const std::int32_t ex = x * 16 + 8, ey = y * 16 + 8;
@@ -317,28 +404,32 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   for (std::int32_t i = 0; i < out.edge_count; ++i) {
     const EdgePoint& e = out.edges[i];
     int best = -1;
-    std::int64_t best_err = 0;
+    std::int32_t best_err = 0;
+    // Q4 coordinates below 2^13, scan gaps below 2^8, Q14 directions: every product below 2^28.
     for (int k = 0; k < ch.n; ++k) {
       Chain& c = ch.c[k];
       const EdgePoint& last = out.edges[c.last];
       if (c.type != e.type || e.scan - last.scan > p.max_scan_gap) continue;
-      const std::int64_t gap = e.scan - last.scan;
-      std::int64_t err;
+      const std::int32_t gap = e.scan - last.scan;
+      std::int32_t err;
       if (c.prev >= 0) {
         // Predict along the chain's last step, scaled by the scan-line gap.
         const EdgePoint& pv = out.edges[c.prev];
-        const std::int64_t steps = last.scan - pv.scan;
-        const std::int64_t dx = e.x_q4 - last.x_q4 - div_round((last.x_q4 - pv.x_q4) * gap, steps);
-        const std::int64_t dy = e.y_q4 - last.y_q4 - div_round((last.y_q4 - pv.y_q4) * gap, steps);
+        const std::int32_t steps = last.scan - pv.scan;
+        const std::int32_t px = steps == gap ? last.x_q4 - pv.x_q4
+                                             : div_round32((last.x_q4 - pv.x_q4) * gap, steps);
+        const std::int32_t py = steps == gap ? last.y_q4 - pv.y_q4
+                                             : div_round32((last.y_q4 - pv.y_q4) * gap, steps);
+        const std::int32_t dx = e.x_q4 - last.x_q4 - px;
+        const std::int32_t dy = e.y_q4 - last.y_q4 - py;
         err = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
         if (err > p.join_tolerance_q4) continue;
       } else {
         // A single point fixes no direction: accept slopes up to 3 (rise per scan spacing).
-        const std::int64_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
-        const std::int64_t along = (dx * ux + dy * uy) / kOneQ14;
+        const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
+        const std::int32_t along = (dx * ux + dy * uy) / kOneQ14;
         err = along < 0 ? -along : along;
-        if (err > 3 * static_cast<std::int64_t>(p.scan_spacing_px) * 16 * gap + p.join_tolerance_q4)
-          continue;
+        if (err > 3 * p.scan_spacing_px * 16 * gap + p.join_tolerance_q4) continue;
       }
       if (best < 0 || err < best_err) {
         best = k;
@@ -405,10 +496,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
           out.lines_truncated = true;
           continue;
         }
-        // The corner point belongs to both parts. The later part is pushed first so that lines
-        // come out in scan order.
-        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split), r.last};
-        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split)};
+        // The corner point is dropped: it may lie on either line (or between them, blurred),
+        // and on the wrong one it stretches that line past the corner. The later part is pushed
+        // first so that lines come out in scan order.
+        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split + 1), r.last};
+        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split - 1)};
         continue;
       }
       if (out.line_count >= kMaxLines) {

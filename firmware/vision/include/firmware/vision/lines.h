@@ -30,6 +30,9 @@ namespace aibo::vision {
 // The 208x160 diagonal is 263 px; at the smallest spacing allowed (2 px) that is 132 scan lines.
 inline constexpr int kMaxScanLines = 136;
 inline constexpr int kMinScanSpacingPx = 2;
+// Wider spacing than a quarter of the image width sees no line; the bound keeps the chain
+// tolerances' products in 32 bits.
+inline constexpr int kMaxScanSpacingPx = 52;
 // One edge point per scan line at most.
 inline constexpr int kMaxEdgePoints = kMaxScanLines;
 // Open chains at a time: a view holds a handful of lines (the paper's fields: at most about six in
