@@ -729,6 +729,33 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
     if (!l.border && l.on_floor_edge) ++c->line_false_pos_floor_edge;
     c->line_false_pos_notes.push_back(o.str());
   }
+  // A detectable piece is hidden when at least half of its samples have a nearer white line
+  // below them on the same column, past some non-white in between.
+  auto hidden_behind_nearer = [&](const TruthLinePiece& p) {
+    int samples = 0, behind = 0;
+    for (const Pt& q : p.pts) {
+      const int x = static_cast<int>(std::lround(q.u)), y = static_cast<int>(std::lround(q.v));
+      if (x < 0 || y < 0 || x >= sim::kImageWidth || y >= sim::kImageHeight) continue;
+      ++samples;
+      bool gap = false;
+      for (int yy = y + 1; yy < sim::kImageHeight; ++yy) {
+        const std::uint8_t l = f.truth.labels[static_cast<std::size_t>(yy * sim::kImageWidth + x)];
+        if (l != static_cast<std::uint8_t>(sim::Label::kWhite)) gap = true;
+        else if (gap) {
+          ++behind;
+          break;
+        }
+      }
+    }
+    return samples > 0 && 2 * behind >= samples;
+  };
+  for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
+    if (!pieces[pi].detectable() || !hidden_behind_nearer(pieces[pi])) continue;
+    ++c->lines_hidden;
+    bool missed = false;
+    for (int mi : ls.missed_pieces) missed = missed || mi == static_cast<int>(pi);
+    if (!missed) ++c->lines_hidden_detected;
+  }
   for (int mi : ls.missed_pieces) {
     const TruthLinePiece& p = pieces[static_cast<std::size_t>(mi)];
     int samples = 0, behind = 0, seg_white = 0;
@@ -873,6 +900,9 @@ void print_condition(const char* name, const ConditionStats& c, std::FILE* f) {
                   "not segmented white %d, other (edges, no accepted fit) %d\n",
                c.line_miss[kLineBehindNearer], c.line_miss[kLineSteep],
                c.line_miss[kLineSegmentation], c.line_miss[kLineOther]);
+  std::fprintf(f, "    pieces in front (not behind a nearer line, which the first-edge scan cannot "
+                  "see): detected %s\n",
+               rate(l.detected - c.lines_hidden_detected, l.detectable - c.lines_hidden).c_str());
   for (std::size_t i = 0; i < c.line_false_pos_notes.size() && i < 6; ++i)
     std::fprintf(f, "    false positive: %s\n", c.line_false_pos_notes[i].c_str());
   std::fprintf(f, "  intersections: detected %s, reported %d (+%d with a border, not scored), "

@@ -135,6 +135,9 @@ struct ConditionStats {
   std::vector<FalsePositive> false_positives;
   LineScore lines;  // summed
   std::array<int, kLineMissCauses> line_miss{};
+  // Detectable pieces hidden behind a nearer line on at least half their columns (the paper's
+  // scan stops at the first edge, so it cannot see them by design), and how many were detected.
+  int lines_hidden = 0, lines_hidden_detected = 0;
   int line_frames_with_false_pos = 0;
   int line_false_pos_floor_edge = 0;  // field-line reports along the floor's edge
   std::vector<std::string> line_false_pos_notes;

@@ -166,6 +166,19 @@ __attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int
   return found;
 }
 
+// Whether (x, y) (Q4) projects onto the segment of l, extended by margin_q4 at both ends. The
+// projections are Q4 * Q14 (below 2^13 * 2^15 * 2: 2^29 after the subtraction, in 64 bits).
+bool near_segment(const FieldLine& l, std::int64_t x, std::int64_t y, std::int64_t margin_q4) {
+  const std::int64_t t = (x - l.mean_x_q4) * l.dir_x_q14 + (y - l.mean_y_q4) * l.dir_y_q14;
+  const std::int64_t t0 = static_cast<std::int64_t>(l.x0_q4 - l.mean_x_q4) * l.dir_x_q14 +
+                          static_cast<std::int64_t>(l.y0_q4 - l.mean_y_q4) * l.dir_y_q14;
+  const std::int64_t t1 = static_cast<std::int64_t>(l.x1_q4 - l.mean_x_q4) * l.dir_x_q14 +
+                          static_cast<std::int64_t>(l.y1_q4 - l.mean_y_q4) * l.dir_y_q14;
+  const std::int64_t lo = (t0 < t1 ? t0 : t1) - margin_q4 * kOneQ14;
+  const std::int64_t hi = (t0 < t1 ? t1 : t0) + margin_q4 * kOneQ14;
+  return t >= lo && t <= hi;
+}
+
 }  // namespace
 
 bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, FieldLine* out) {
@@ -278,7 +291,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
-      p.min_line_contrast_pct > 1000)
+      p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.intersection_margin_px < 0 ||
+      p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
+      p.intersection_reach_px > kMaxIntersectionReachPx)
     return LineStatus::kBadParams;
   const std::int32_t w = img.width, h = img.height;
   if (w < 1 || h < 1 || w > kMaxWidth || h > kMaxHeight) return LineStatus::kBadFrame;
@@ -383,7 +398,12 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         // No edge: go on from the pixel beyond the run, which starts a new stretch of carpet.
         continue;
       }
-      const std::int32_t ex = x * 16 + 8, ey = y * 16 + 8;
+      // A field line's edge point is the middle of its run (the painted line's centre, which a
+      // blurred far line's first pixel can miss by several pixels); a border's is where the
+      // floor ends.
+      const bool mid = type == LineType::kFieldLine;
+      const std::int32_t ex = mid ? (x + last_x) * 8 + 8 : x * 16 + 8;
+      const std::int32_t ey = mid ? (y + last_y) * 8 + 8 : y * 16 + 8;
       // Filter: edges of interest lie on the floor, below the horizon.
       if (!hz.valid || height_above_horizon_q4(hz, w, ex, ey) <= 0) {
         EdgePoint& e = out.edges[out.edge_count++];
@@ -476,7 +496,19 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       }
       FieldLine fl{};
       const bool fitted = fit_line(xs, ys, n, &fl);
-      if (!fitted || fl.residual_q4 > p.max_residual_q4) {
+      // The farthest point from the fitted line (Q4): one stray edge point (a blob, the start of
+      // another line) can pull a short chain's fit while its RMS stays small.
+      std::int32_t worst_q4 = 0;
+      if (fitted) {
+        for (int m = 0; m < n; ++m) {
+          // |dx|, |dy| < 2^13 (Q4), directions Q14: the sum stays below 2^28.
+          std::int32_t d = ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
+                            (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) / kOneQ14;
+          if (d < 0) d = -d;
+          if (d > worst_q4) worst_q4 = d;
+        }
+      }
+      if (!fitted || fl.residual_q4 > p.max_residual_q4 || worst_q4 > p.max_point_offset_q4) {
         if (!fitted || n < 2 * p.min_line_points - 1) continue;
         // Q4 coordinates below 2^13: the cross products stay below 2^28.
         const std::int32_t ax = xs[0], ay = ys[0];
@@ -520,6 +552,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   // Intersections of pairs at a large enough angle, inside the image plus a margin.
   const std::int32_t min_sin = sin_q14(p.min_intersection_angle_urad);
   const std::int32_t margin_q4 = p.intersection_margin_px * 16;
+  const std::int32_t reach_q4 = p.intersection_reach_px * 16;
   for (int a = 0; a < out.line_count; ++a)
     for (int b = a + 1; b < out.line_count; ++b) {
       const FieldLine& la = out.lines[a];
@@ -538,6 +571,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::int64_t iy = la.mean_y_q4 + div_round(s_q4 * la.dir_y_q14, kOneQ14);
       if (ix < -margin_q4 || iy < -margin_q4 || ix > w * 16 + margin_q4 || iy > h * 16 + margin_q4)
         continue;
+      // Position: the crossing lies on both fitted segments or within the margin of their ends; two
+      // short pieces extrapolated far beyond their points cross anywhere.
+      if (!near_segment(la, ix, iy, reach_q4) || !near_segment(lb, ix, iy, reach_q4)) continue;
       LineIntersection& li = out.intersections[out.intersection_count++];
       li.line_a = static_cast<std::uint8_t>(a);
       li.line_b = static_cast<std::uint8_t>(b);

@@ -49,6 +49,10 @@ inline constexpr int kMaxIntersections = kMaxLines * (kMaxLines - 1) / 2;  // ev
 // Largest accepted line_width_mm: keeps the squared floor-width comparison inside 64 bits.
 inline constexpr std::int32_t kMaxLineWidthMm = 1 << 24;
 
+// Largest intersection margin / reach: far beyond the image diagonal, and it keeps the reach
+// products (Q4 x Q14) in range.
+inline constexpr std::int32_t kMaxIntersectionReachPx = 4096;
+
 enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
 struct LineParams {
@@ -73,8 +77,15 @@ struct LineParams {
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
   std::int32_t min_line_points = 4;
   std::int32_t max_residual_q4 = 16;                  // 1 px RMS
+  // No point of a line farther from it than this (edge points of a straight edge sampled at
+  // pixel centres stray by at most about a pixel); a chain with one is split or dropped.
+  std::int32_t max_point_offset_q4 = 32;              // 2 px
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   std::int32_t intersection_margin_px = 16;
+  // The crossing must lie on both fitted segments or at most this far beyond their ends: the
+  // first-edge scan loses a stem's last scan lines before a T (the bar in front hides them), while
+  // chords of the centre circle cross far beyond their ends.
+  std::int32_t intersection_reach_px = 24;
   std::int32_t max_ground_range_mm = 6000;
 };
 
