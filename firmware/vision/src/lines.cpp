@@ -33,26 +33,32 @@ struct Chains {
 bool run_has_line_width(const CameraFrame& cam, std::int32_t x0, std::int32_t y0,
                         std::int32_t x1, std::int32_t y1, std::int32_t bx, std::int32_t by,
                         const LineParams& p) {
-  std::int32_t ax_mm, ay_mm, ex_mm, ey_mm, fx_mm, fy_mm;
-  if (!pixel_to_ground(cam, x0 * 16 + 8, y0 * 16 + 8, p.max_ground_range_mm, &ax_mm, &ay_mm) ||
-      !pixel_to_ground(cam, x1 * 16 + 8, y1 * 16 + 8, p.max_ground_range_mm, &ex_mm, &ey_mm) ||
-      !pixel_to_ground(cam, bx * 16 + 8, by * 16 + 8, p.max_ground_range_mm, &fx_mm, &fy_mm))
-    return false;
-  const std::int64_t dx = static_cast<std::int64_t>(ex_mm) - ax_mm;
-  const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
-  const std::int64_t bdx = static_cast<std::int64_t>(fx_mm) - ax_mm;
-  const std::int64_t bdy = static_cast<std::int64_t>(fy_mm) - ay_mm;
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
   // such a run is no painted line anyway.
   constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 28;
-  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim || bdx > kLim || bdx < -kLim ||
-      bdy > kLim || bdy < -kLim)
+  std::int32_t ax_mm, ay_mm, ex_mm, ey_mm;
+  if (!pixel_to_ground(cam, x0 * 16 + 8, y0 * 16 + 8, p.max_ground_range_mm, &ax_mm, &ay_mm) ||
+      !pixel_to_ground(cam, x1 * 16 + 8, y1 * 16 + 8, p.max_ground_range_mm, &ex_mm, &ey_mm))
     return false;
+  const std::int64_t dx = static_cast<std::int64_t>(ex_mm) - ax_mm;
+  const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
+  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim) return false;
+  const std::int64_t run2_mm2 = dx * dx + dy * dy;
+  const std::int64_t line2_mm = 2 * static_cast<std::int64_t>(p.line_width_mm);
+  // Most painted lines pass without the blur allowance: the third projection and the square
+  // root are needed only for runs wider than two line widths.
+  if (run2_mm2 <= line2_mm * line2_mm) return true;
+  std::int32_t fx_mm, fy_mm;
+  if (!pixel_to_ground(cam, bx * 16 + 8, by * 16 + 8, p.max_ground_range_mm, &fx_mm, &fy_mm))
+    return false;
+  const std::int64_t bdx = static_cast<std::int64_t>(fx_mm) - ax_mm;
+  const std::int64_t bdy = static_cast<std::int64_t>(fy_mm) - ay_mm;
+  if (bdx > kLim || bdx < -kLim || bdy > kLim || bdy < -kLim) return false;
   // run <= 2 w + 2 px, compared squared: one square root instead of two.
   const std::int64_t px_mm =
       static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bdx * bdx + bdy * bdy)));
-  const std::int64_t allowed_mm = 2 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_mm;
-  return dx * dx + dy * dy <= allowed_mm * allowed_mm;
+  const std::int64_t allowed_mm = line2_mm + 2 * px_mm;
+  return run2_mm2 <= allowed_mm * allowed_mm;
 }
 
 // One scan line being walked: position (Q16) and step, pixels left.
