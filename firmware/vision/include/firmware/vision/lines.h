@@ -1,21 +1,30 @@
-// Field-line and border detection on the label image (paper III-B).
+// Field-line and border detection on the label image and the frame's Y band (paper III-B).
 //
 // Scan lines 4 px apart (scan_spacing_px), perpendicular to the horizon so that they stay vertical
-// in the world when the camera rolls, are walked from the bottom of the image upwards. Each stops
-// at its first accepted edge: green then white then green again is a field line when the white
-// run, projected onto the floor, is about as wide as a painted line (line_width_mm; a wall's face
-// projects many times wider), and otherwise the border; green then white with no green beyond
-// (a white run of at least min_border_white_px, then any other colour or the image end) is the
-// border. Heuristic filters:
-// at least min_green_px green before the white, and the edge point below the horizon (lines are on
-// the floor). Edge points of neighbouring scan lines are chained when they continue a straight
-// line within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
+// in the world when the camera rolls, are walked from the bottom of the image upwards: each is
+// clipped to the image analytically and stepped one pixel at a time along its major axis in
+// 32-bit Q16, and the search ends just past the horizon. Each stops at its first accepted edge:
+// green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
+// than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
+// cube labels green), then green again is a field line when the run, projected onto the floor, is
+// about as wide as a painted line (line_width_mm; a wall's face projects many times wider), and
+// otherwise the border; green then white with no green beyond (a white run of at least
+// min_border_white_px, then any other colour or the image end) is the border. A field line's edge
+// point is its run's middle, a border's the floor's last pixel. Heuristic filters: at least
+// min_green_px green before the white, and the edge point below the horizon (lines are on the
+// floor). Edge points of neighbouring scan lines are chained when they continue a straight line
+// within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
 // (orthogonal fit: the principal axis of the points' covariance) and kept when the RMS residual is
-// below max_residual_q4. Pairs of lines meeting at more than min_intersection_angle and inside the
-// image (plus a margin) give intersections. Lines and intersections are reported in image
-// coordinates and, through the camera pose, on the floor relative to the robot.
+// below max_residual_q4 and no point is farther than max_point_offset_q4; a chain that fails is
+// split at its point farthest from its chord (a corner) and the parts are fitted again. Pairs of
+// lines meeting at more than min_intersection_angle, inside the image (plus a margin) and within
+// intersection_reach_px of both segments give intersections. Lines and intersections are reported
+// in image coordinates and, through the camera pose, on the floor relative to the robot.
 // Capacities: kMaxScanLines covers the image diagonal at 4 px; kMaxChains, kMaxLines,
-// kMaxIntersections below. Overflow of any of them is flagged in LineResult and drops the extra.
+// kMaxIntersections, kMaxSplitRanges below. Overflow of any of them is flagged in LineResult and
+// drops the extra. Memory: the result below (~2.8 KB) plus ~6 KB of stack (chains, fit buffers).
+// Scaling: every product in the scan and the chaining stays in 32 bits (bounds in the source);
+// fits and intersections use 64-bit sums.
 // Units: pixels Q4, directions Q14 unit vectors, angles micro-radians, floor positions mm.
 #ifndef AIBO_FIRMWARE_VISION_LINES_H
 #define AIBO_FIRMWARE_VISION_LINES_H
