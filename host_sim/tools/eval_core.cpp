@@ -999,7 +999,9 @@ void json_condition(std::ostringstream& o, const ConditionStats& c) {
     << ", \"missed_behind_nearer\": " << c.line_miss[kLineBehindNearer]
     << ", \"missed_steep\": " << c.line_miss[kLineSteep]
     << ", \"missed_segmentation\": " << c.line_miss[kLineSegmentation]
-    << ", \"missed_other\": " << c.line_miss[kLineOther] << "}, \"intersections\": {\"detectable\": "
+    << ", \"missed_other\": " << c.line_miss[kLineOther]
+    << ", \"hidden_behind_nearer\": " << c.lines_hidden
+    << ", \"hidden_detected\": " << c.lines_hidden_detected << "}, \"intersections\": {\"detectable\": "
     << l.junctions_detectable << ", \"detected\": " << l.junctions_detected
     << ", \"reported\": " << l.junctions_reported << ", \"with_border\": " << l.junctions_with_border
     << ", \"false_positives\": " << l.junctions_false_pos << "}}";
