@@ -302,7 +302,7 @@ v::FrameStatus run_pipeline_timed(const SimFrame& f, const v::DefaultCube& cube,
     v::recognise_objects(ws.regions, view.width, view.height, cam, hz, p.objects, *objects,
                          &ws.labels);
     const auto t4 = clk::now();
-    v::detect_lines(ws.labels, cam, hz, p.lines, *lines);
+    v::detect_lines(ws.labels, &view, cam, hz, p.lines, *lines);
     const auto t5 = clk::now();
     t->segment_us += us(t0, t1);
     t->regions_us += us(t1, t2);
@@ -759,10 +759,36 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
                    p.feature, p.circle ? " circle" : "", p.pts.front().u, p.pts.front().v,
                    p.pts.back().u, p.pts.back().v, p.length_px(), p.half_width_px.front(),
                    p.white_fraction, p.detectable() ? " detectable" : "");
-    for (const ReportedLine& l : lines)
-      std::fprintf(stderr, "  reported %s: (%.1f,%.1f)-(%.1f,%.1f)\n", l.border ? "border" : "line",
-                   l.x0, l.y0, l.x1, l.y1);
-    for (int m : ls.missed_pieces) std::fprintf(stderr, "  missed piece %d\n", m);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const ReportedLine& l = lines[k];
+      const v::FieldLine& fl = res.lines.lines[k];
+      std::fprintf(stderr, "  reported %s: (%.1f,%.1f)-(%.1f,%.1f), %d points, rms %.2f px\n",
+                   l.border ? "border" : "line", l.x0, l.y0, l.x1, l.y1, fl.points,
+                   fl.residual_q4 / 16.0);
+    }
+    if (std::getenv("AIBO_EVAL_DEBUG_COL") != nullptr) {
+      std::fprintf(stderr, "  edges:");
+      for (int k = 0; k < res.lines.edge_count; ++k)
+        std::fprintf(stderr, " %d:(%d,%d)%c", res.lines.edges[k].scan, res.lines.edges[k].x_q4 / 16,
+                     res.lines.edges[k].y_q4 / 16,
+                     res.lines.edges[k].type == v::LineType::kBorder ? 'b' : 'l');
+      std::fprintf(stderr, "\n");
+    }
+    for (int m : ls.missed_pieces) {
+      std::fprintf(stderr, "  missed piece %d\n", m);
+      if (std::getenv("AIBO_EVAL_DEBUG_COL") == nullptr) continue;
+      const TruthLinePiece& mp = pieces[static_cast<std::size_t>(m)];
+      const Pt q = mp.pts[mp.pts.size() / 2];
+      const int x = static_cast<int>(std::lround(q.u)), yc = static_cast<int>(std::lround(q.v));
+      if (x < 0 || x >= sim::kImageWidth) continue;
+      std::fprintf(stderr, "    column x=%d around y=%d (y: Y seg truth)\n    ", x, yc);
+      for (int y = std::min(sim::kImageHeight - 1, yc + 10); y >= std::max(0, yc - 10); --y) {
+        const std::size_t pi = static_cast<std::size_t>(y * sim::kImageWidth + x);
+        std::fprintf(stderr, "%d:%d %d %d  ", y, f.openr[static_cast<std::size_t>(y * hal::openr::kRowStride + x)],
+                     seg[pi], f.truth.labels[pi]);
+      }
+      std::fprintf(stderr, "\n");
+    }
     for (const TruthJunction& j : junctions)
       if (j.in_view) std::fprintf(stderr, "  truth junction %d/%d at (%.1f,%.1f)\n", j.feature_a, j.feature_b, j.p.u, j.p.v);
     for (const ReportedJunction& j : rj)
@@ -788,6 +814,33 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
       << (!l.border && l.on_floor_edge ? " along the floor's edge (a border typed field line)" : "");
     if (!l.border && l.on_floor_edge) ++c->line_false_pos_floor_edge;
     c->line_false_pos_notes.push_back(o.str());
+  }
+  // A detectable piece is hidden when at least half of its samples have a nearer white line
+  // below them on the same column, past some non-white in between.
+  auto hidden_behind_nearer = [&](const TruthLinePiece& p) {
+    int samples = 0, behind = 0;
+    for (const Pt& q : p.pts) {
+      const int x = static_cast<int>(std::lround(q.u)), y = static_cast<int>(std::lround(q.v));
+      if (x < 0 || y < 0 || x >= sim::kImageWidth || y >= sim::kImageHeight) continue;
+      ++samples;
+      bool gap = false;
+      for (int yy = y + 1; yy < sim::kImageHeight; ++yy) {
+        const std::uint8_t l = f.truth.labels[static_cast<std::size_t>(yy * sim::kImageWidth + x)];
+        if (l != static_cast<std::uint8_t>(sim::Label::kWhite)) gap = true;
+        else if (gap) {
+          ++behind;
+          break;
+        }
+      }
+    }
+    return samples > 0 && 2 * behind >= samples;
+  };
+  for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
+    if (!pieces[pi].detectable() || !hidden_behind_nearer(pieces[pi])) continue;
+    ++c->lines_hidden;
+    bool missed = false;
+    for (int mi : ls.missed_pieces) missed = missed || mi == static_cast<int>(pi);
+    if (!missed) ++c->lines_hidden_detected;
   }
   for (int mi : ls.missed_pieces) {
     const TruthLinePiece& p = pieces[static_cast<std::size_t>(mi)];
@@ -935,6 +988,9 @@ void print_condition(const char* name, const ConditionStats& c, std::FILE* f) {
                   "not segmented white %d, other (edges, no accepted fit) %d\n",
                c.line_miss[kLineBehindNearer], c.line_miss[kLineSteep],
                c.line_miss[kLineSegmentation], c.line_miss[kLineOther]);
+  std::fprintf(f, "    pieces in front (not behind a nearer line, which the first-edge scan cannot "
+                  "see): detected %s\n",
+               rate(l.detected - c.lines_hidden_detected, l.detectable - c.lines_hidden).c_str());
   for (std::size_t i = 0; i < c.line_false_pos_notes.size() && i < 6; ++i)
     std::fprintf(f, "    false positive: %s\n", c.line_false_pos_notes[i].c_str());
   std::fprintf(f, "  intersections: detected %s, reported %d (+%d with a border, not scored), "
@@ -1031,7 +1087,9 @@ void json_condition(std::ostringstream& o, const ConditionStats& c) {
     << ", \"missed_behind_nearer\": " << c.line_miss[kLineBehindNearer]
     << ", \"missed_steep\": " << c.line_miss[kLineSteep]
     << ", \"missed_segmentation\": " << c.line_miss[kLineSegmentation]
-    << ", \"missed_other\": " << c.line_miss[kLineOther] << "}, \"intersections\": {\"detectable\": "
+    << ", \"missed_other\": " << c.line_miss[kLineOther]
+    << ", \"hidden_behind_nearer\": " << c.lines_hidden
+    << ", \"hidden_detected\": " << c.lines_hidden_detected << "}, \"intersections\": {\"detectable\": "
     << l.junctions_detectable << ", \"detected\": " << l.junctions_detected
     << ", \"reported\": " << l.junctions_reported << ", \"with_border\": " << l.junctions_with_border
     << ", \"false_positives\": " << l.junctions_false_pos << "}}";

@@ -33,26 +33,156 @@ struct Chains {
 bool run_has_line_width(const CameraFrame& cam, std::int32_t x0, std::int32_t y0,
                         std::int32_t x1, std::int32_t y1, std::int32_t bx, std::int32_t by,
                         const LineParams& p) {
-  std::int32_t ax_mm, ay_mm, ex_mm, ey_mm, fx_mm, fy_mm;
+  // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
+  // such a run is no painted line anyway.
+  constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 28;
+  std::int32_t ax_mm, ay_mm, ex_mm, ey_mm;
   if (!pixel_to_ground(cam, x0 * 16 + 8, y0 * 16 + 8, p.max_ground_range_mm, &ax_mm, &ay_mm) ||
-      !pixel_to_ground(cam, x1 * 16 + 8, y1 * 16 + 8, p.max_ground_range_mm, &ex_mm, &ey_mm) ||
-      !pixel_to_ground(cam, bx * 16 + 8, by * 16 + 8, p.max_ground_range_mm, &fx_mm, &fy_mm))
+      !pixel_to_ground(cam, x1 * 16 + 8, y1 * 16 + 8, p.max_ground_range_mm, &ex_mm, &ey_mm))
     return false;
   const std::int64_t dx = static_cast<std::int64_t>(ex_mm) - ax_mm;
   const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
+  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim) return false;
+  const std::int64_t run2_mm2 = dx * dx + dy * dy;
+  const std::int64_t line2_mm = 2 * static_cast<std::int64_t>(p.line_width_mm);
+  // Most painted lines pass without the blur allowance: the third projection and the square
+  // root are needed only for runs wider than two line widths.
+  if (run2_mm2 <= line2_mm * line2_mm) return true;
+  std::int32_t fx_mm, fy_mm;
+  if (!pixel_to_ground(cam, bx * 16 + 8, by * 16 + 8, p.max_ground_range_mm, &fx_mm, &fy_mm))
+    return false;
   const std::int64_t bdx = static_cast<std::int64_t>(fx_mm) - ax_mm;
   const std::int64_t bdy = static_cast<std::int64_t>(fy_mm) - ay_mm;
-  // Beyond 2^30 mm (only with an absurd max_ground_range_mm) the squares could overflow: such a
-  // run is no painted line anyway.
-  constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 30;
-  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim || bdx > kLim || bdx < -kLim ||
-      bdy > kLim || bdy < -kLim)
-    return false;
-  const std::int64_t run_mm =
-      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy)));
+  if (bdx > kLim || bdx < -kLim || bdy > kLim || bdy < -kLim) return false;
+  // run <= 2 w + 2 px, compared squared: one square root instead of two.
   const std::int64_t px_mm =
       static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bdx * bdx + bdy * bdy)));
-  return run_mm <= 2 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_mm;
+  const std::int64_t allowed_mm = line2_mm + 2 * px_mm;
+  return run2_mm2 <= allowed_mm * allowed_mm;
+}
+
+// One scan line being walked: position (Q16) and step, pixels left.
+struct Walk {
+  std::int32_t fx, fy, step_x, step_y, left;
+};
+
+// The luminance test: Y (Q4) brighter than the carpet's level g_q4 by contrast_q4 and by
+// contrast_pct percent of it. g_q4 below 2^12, contrast_pct at most 1000: products below 2^24.
+inline bool brighter(std::int32_t y_q4, std::int32_t g_q4, std::int32_t contrast_q4,
+                     std::int32_t contrast_pct) {
+  const std::int32_t d = y_q4 - g_q4;
+  return d >= contrast_q4 && d * 100 >= g_q4 * contrast_pct;
+}
+
+struct ScanRun {
+  std::int32_t white, bright, pixels;  // white-labelled, white or brighter than carpet, all
+  std::int32_t last_x, last_y;         // the run's last pixel
+  std::uint8_t beyond;                 // label after the run, 0xff: the image ends
+  Walk at;                             // the walk, moved to the pixel beyond the run
+};
+
+// Walks a run of white, of unknown (the optics blur mixes a thin line's pixels with the carpet,
+// and those mixed pixels are no colour class) and of carpet-labelled pixels brighter than the
+// carpet (a far line thinner than a pixel), from the walk's position; stops on the first pixel
+// beyond it. Kept out of line: the carpet loop around it keeps its registers.
+__attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_t* luma,
+                                        std::int32_t stride, std::int32_t tag_end,
+                                        std::int32_t g_q4, const LineParams& p, Walk wk,
+                                        ScanRun& r) {
+  const std::int32_t last_row = img.height - 1;
+  const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
+  r.white = r.bright = r.pixels = 0;
+  r.beyond = 0xff;
+  r.last_x = wk.fx >> 16;
+  r.last_y = wk.fy >> 16;
+  while (wk.left > 0) {
+    const std::int32_t qx = wk.fx >> 16, qy = wk.fy >> 16;
+    const std::uint8_t q = img.px[qy][qx];
+    const bool lit = luma != nullptr && (q != kUnknown || qy != last_row || qx >= tag_end) &&
+                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4,
+                              p.min_line_contrast_pct);
+    if (q != kWhite && q != kUnknown && !(q == kGreen && lit)) {
+      r.beyond = q;
+      break;
+    }
+    if (q == kWhite) ++r.white;
+    if (q == kWhite || lit) ++r.bright;
+    ++r.pixels;
+    r.last_x = qx;
+    r.last_y = qy;
+    wk.fx += wk.step_x;
+    wk.fy += wk.step_y;
+    --wk.left;
+  }
+  r.at = wk;
+}
+
+// What the carpet walk needs, gathered so that it runs in registers.
+struct CarpetTest {
+  const LabelImage* img;
+  const std::uint8_t* luma;  // nullptr: labels only
+  std::int32_t stride, min_green, contrast_q4, contrast_pct;
+};
+
+// Walks carpet from the walk's position until a run can start: a white or unknown pixel after at
+// least min_green carpet pixels, or a carpet-labelled pixel brighter than the carpet's running
+// level. Returns false when the walk reaches stop_left first; otherwise the walk stands on the
+// run's first pixel and *green_y_q4 holds the carpet's level. Out of line for the same reason as
+// walk_run: this loop is where the time goes and keeps everything in registers.
+__attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
+                                        std::int32_t* green_y_q4) {
+  const LabelImage& img = *ct.img;
+  const std::uint8_t* const luma = ct.luma;
+  const std::int32_t stride = ct.stride, min_green = ct.min_green;
+  const std::int32_t contrast_q4 = ct.contrast_q4, contrast_pct = ct.contrast_pct;
+  const std::int32_t sx = io.step_x, sy = io.step_y;
+  std::int32_t fx = io.fx, fy = io.fy, left = io.left;
+  std::int32_t green = 0, g_q4 = 0;
+  bool found = false;
+  while (left > stop_left) {
+    const std::int32_t x = fx >> 16, y = fy >> 16;
+    const std::uint8_t l = img.px[y][x];
+    if (l == kGreen) {
+      if (luma == nullptr) {
+        ++green;
+      } else {
+        const std::int32_t y16 = luma[y * stride + x] * 16;
+        if (green >= min_green && brighter(y16, g_q4, contrast_q4, contrast_pct)) {
+          found = true;
+          break;
+        }
+        // Non-negative sum: the shift is a division by 4.
+        g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
+        ++green;
+      }
+    } else if ((l == kWhite || l == kUnknown) && green >= min_green) {
+      found = true;
+      break;
+    } else {
+      green = 0;
+    }
+    fx += sx;
+    fy += sy;
+    --left;
+  }
+  io.fx = fx;
+  io.fy = fy;
+  io.left = left;
+  *green_y_q4 = g_q4;
+  return found;
+}
+
+// Whether (x, y) (Q4) projects onto the segment of l, extended by margin_q4 at both ends. The
+// projections are Q4 * Q14 (below 2^13 * 2^15 * 2: 2^29 after the subtraction, in 64 bits).
+bool near_segment(const FieldLine& l, std::int64_t x, std::int64_t y, std::int64_t margin_q4) {
+  const std::int64_t t = (x - l.mean_x_q4) * l.dir_x_q14 + (y - l.mean_y_q4) * l.dir_y_q14;
+  const std::int64_t t0 = static_cast<std::int64_t>(l.x0_q4 - l.mean_x_q4) * l.dir_x_q14 +
+                          static_cast<std::int64_t>(l.y0_q4 - l.mean_y_q4) * l.dir_y_q14;
+  const std::int64_t t1 = static_cast<std::int64_t>(l.x1_q4 - l.mean_x_q4) * l.dir_x_q14 +
+                          static_cast<std::int64_t>(l.y1_q4 - l.mean_y_q4) * l.dir_y_q14;
+  const std::int64_t lo = (t0 < t1 ? t0 : t1) - margin_q4 * kOneQ14;
+  const std::int64_t hi = (t0 < t1 ? t1 : t0) + margin_q4 * kOneQ14;
+  return t >= lo && t <= hi;
 }
 
 }  // namespace
@@ -111,109 +241,185 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
   return true;
 }
 
+namespace {
+
+// Floor of n / d for d > 0.
+std::int32_t floor_div(std::int32_t n, std::int32_t d) {
+  return n >= 0 ? n / d : -((-n + d - 1) / d);
+}
+
+// Rounded n / d, halves away from zero; d != 0, |n| < 2^30.
+std::int32_t div_round32(std::int32_t n, std::int32_t d) {
+  const bool neg = (n < 0) != (d < 0);
+  const std::int32_t an = n < 0 ? -n : n, ad = d < 0 ? -d : d;
+  const std::int32_t q = (an + ad / 2) / ad;
+  return neg ? -q : q;
+}
+
+// Narrows [lo, hi] to the steps k with 0 <= c0 + k * d <= limit (Q16 positions). The scan line's
+// reference point lies within half the image diagonal of the centre (|c0| < 2^26) and |d| <= 2^16,
+// so 32-bit division suffices (64-bit division is a library call on the 32-bit CPU).
+void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_t* lo,
+                std::int32_t* hi) {
+  if (d == 0) {
+    if (c0 < 0 || c0 > limit) *hi = *lo - 1;
+    return;
+  }
+  std::int32_t a, b;
+  if (d > 0) {
+    a = -floor_div(c0, d);
+    b = floor_div(limit - c0, d);
+  } else {
+    a = -floor_div(limit - c0, -d);
+    b = floor_div(c0, -d);
+  }
+  if (a > *lo) *lo = a;
+  if (b < *hi) *hi = b;
+}
+
+}  // namespace
+
 LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& hz,
                         const LineParams& p, LineResult& out) {
+  return detect_lines(img, nullptr, cam, hz, p, out);
+}
+
+LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const CameraFrame& cam,
+                        const Horizon& hz, const LineParams& p, LineResult& out) {
   out.edge_count = 0;
   out.scan_lines = 0;
   out.line_count = 0;
   out.intersection_count = 0;
   out.chains_truncated = false;
   out.lines_truncated = false;
-  if (p.scan_spacing_px < kMinScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
+  if (p.scan_spacing_px < kMinScanSpacingPx || p.scan_spacing_px > kMaxScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
       p.min_border_white_px < 1 || p.min_line_points < 2 || p.max_scan_gap < 1 ||
-      p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.min_line_white_px < 0)
+      p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
+      p.min_line_white_px < 0 ||
+      p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
+      p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.intersection_margin_px < 0 ||
+      p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
+      p.intersection_reach_px > kMaxIntersectionReachPx)
     return LineStatus::kBadParams;
   const std::int32_t w = img.width, h = img.height;
+  if (w < 1 || h < 1 || w > kMaxWidth || h > kMaxHeight) return LineStatus::kBadFrame;
+  if (yuv != nullptr && (yuv->y == nullptr || yuv->width != w || yuv->height != h ||
+                         yuv->row_stride < w))
+    return LineStatus::kBadFrame;
+  const std::uint8_t* const luma = yuv != nullptr ? yuv->y : nullptr;
+  const std::int32_t stride = yuv != nullptr ? yuv->row_stride : 0;
+  // Tag bytes (the first kTagPixels of the last row) are no luminance.
+  const std::int32_t tag_end = yuv != nullptr && yuv->tag_row ? hal::openr::kTagPixels : 0;
+  const CarpetTest carpet{&img, luma, stride, p.min_green_px, p.min_line_contrast_y * 16,
+                          p.min_line_contrast_pct};
+  // See the horizon cut below: 2 x (0.5 px + 0.5 px x the horizon's slope), Q4, plus a pixel.
+  const std::int32_t slope_q4 =
+      hz.valid ? (hz.v_at_right_q4 > hz.v_at_left_q4 ? hz.v_at_right_q4 - hz.v_at_left_q4
+                                                     : hz.v_at_left_q4 - hz.v_at_right_q4) / w
+               : 0;
+  const std::int32_t horizon_margin_q4 = 32 + slope_q4;
   // Scan direction: up in the world (perpendicular to the horizon); offsets along the horizon.
   const std::int32_t ux = hz.up_x_q14, uy = hz.up_y_q14;
   const std::int32_t hx = -uy, hy = ux;  // along the horizon
-  // Half the diagonal, rounded up, bounds both the offsets and the steps along a scan line.
+  const std::int32_t aux = ux < 0 ? -ux : ux, auy = uy < 0 ? -uy : uy;
+  if (aux == 0 && auy == 0) return LineStatus::kBadParams;
+  // One step moves exactly one pixel along the major axis of the up vector and a fraction (Q16,
+  // at most one pixel) along the other, so no pixel is visited twice and none is skipped.
+  const bool major_y = auy >= aux;
+  const std::int32_t step_x_q16 =
+      major_y ? static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(ux) * 65536, auy))
+              : (ux < 0 ? -65536 : 65536);
+  const std::int32_t step_y_q16 =
+      major_y ? (uy < 0 ? -65536 : 65536)
+              : static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(uy) * 65536, aux));
+  const std::int32_t limit_x_q16 = w * 65536 - 1;
+  const std::int32_t limit_y_q16 = h * 65536 - 1;
+  // Half the diagonal, rounded up, bounds the offsets of scan lines that can meet the image.
   const std::int32_t half =
       static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(w * w + h * h))) / 2 + 2;
-  const std::int64_t cx = static_cast<std::int64_t>(w) * kOneQ14 / 2;
-  const std::int64_t cy = static_cast<std::int64_t>(h) * kOneQ14 / 2;
   std::int32_t scan = 0;
   for (std::int32_t s = -half; s <= half && scan < kMaxScanLines; s += p.scan_spacing_px, ++scan) {
-    std::int32_t green = 0;
-    bool done = false;
-    // Walk from the bottom (t = -half, up vector points up) to the top, one pixel per step.
-    std::int32_t prev_x = -1, prev_y = -1;
-    for (std::int32_t t = -half; t <= half && !done; ++t) {
-      const std::int64_t fx =
-          cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t) * ux;
-      const std::int64_t fy =
-          cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t) * uy;
-      if (fx < 0 || fy < 0) continue;
-      const std::int32_t x = static_cast<std::int32_t>(fx >> 14),
-                         y = static_cast<std::int32_t>(fy >> 14);
-      if (x >= w || y >= h || (x == prev_x && y == prev_y)) continue;
-      const std::int32_t prev_below_x = prev_x < 0 ? x : prev_x;
-      const std::int32_t prev_below_y = prev_y < 0 ? y : prev_y;
-      prev_x = x;
-      prev_y = y;
-      const std::uint8_t l = img.px[y][x];
-      if (l == kGreen) {
-        ++green;
-        continue;
+    // The scan line's point nearest the image centre (Q16, |.| < 2^25), moved along the scan
+    // line to the centre of a pixel on its major axis (a move of at most half a pixel: the
+    // product below stays under 2^29).
+    const std::int32_t px_q16 = w * 32768 + s * hx * 4;
+    const std::int32_t py_q16 = h * 32768 + s * hy * 4;
+    std::int32_t x0_q16, y0_q16;
+    if (major_y) {
+      y0_q16 = floor_div(py_q16, 65536) * 65536 + 32768;
+      x0_q16 = px_q16 + div_round32((y0_q16 - py_q16) * ux, uy);
+    } else {
+      x0_q16 = floor_div(px_q16, 65536) * 65536 + 32768;
+      y0_q16 = py_q16 + div_round32((x0_q16 - px_q16) * uy, ux);
+    }
+    // Steps k (positions p0 + k * step) inside the image: the scan line clipped analytically.
+    std::int32_t k_lo = -2 * half, k_hi = 2 * half;
+    clip_steps(x0_q16, step_x_q16, limit_x_q16, &k_lo, &k_hi);
+    clip_steps(y0_q16, step_y_q16, limit_y_q16, &k_lo, &k_hi);
+    if (k_lo > k_hi) continue;
+    // From here on every position is inside the image: below 2^24 in Q16.
+    const std::int32_t total = k_hi - k_lo + 1;
+    std::int32_t fx = x0_q16 + k_lo * step_x_q16, fy = y0_q16 + k_lo * step_y_q16;
+    // Edges above the horizon are dropped, so the search for one ends where the scan line passes
+    // the horizon (the run of an edge found below it may go on beyond). The height above the
+    // horizon is linear along the scan line; the pixel centres stray from the line by half a
+    // pixel in x and y, so the cut is made horizon_margin_q4 (twice that error) beyond the crossing and
+    // the exact test per edge below decides.
+    std::int32_t stop_left = 0;  // the search ends with this many pixels left
+    if (hz.valid && total > 1) {
+      const std::int32_t h0_q4 = height_above_horizon_q4(hz, w, fx >> 12, fy >> 12);
+      const std::int32_t h1_q4 = height_above_horizon_q4(
+          hz, w, (fx + (total - 1) * step_x_q16) >> 12, (fy + (total - 1) * step_y_q16) >> 12);
+      if (h1_q4 > h0_q4) {
+        // |h| <= 10^6 (clamped), total <= 2^9: the product stays below 2^31. Steps up to count
+        // (rounded up) are at most the margin above the horizon.
+        const std::int32_t need_q4 = horizon_margin_q4 - h0_q4;
+        const std::int32_t count =
+            need_q4 < 0 ? 0 : need_q4 * (total - 1) / (h1_q4 - h0_q4) + 1;
+        if (count < total) stop_left = total - count;
       }
-      if ((l != kWhite && l != kUnknown) || green < p.min_green_px) {
-        green = 0;
-        continue;
-      }
-      // Green -> white: measure the run of white (and of unknown: the optics blur mixes a thin
-      // line's pixels with the carpet, and those mixed pixels are no colour class) and what lies
-      // beyond it.
-      std::int32_t white = 0, run = 0;
-      std::uint8_t beyond = 0xff;  // 0xff: the image ends
-      std::int32_t lx = x, ly = y;
-      std::int32_t lx_last = x, ly_last = y;  // the last white pixel of the run
-      for (std::int32_t t2 = t; t2 <= half; ++t2) {
-        const std::int64_t gx =
-            cx + static_cast<std::int64_t>(s) * hx + static_cast<std::int64_t>(t2) * ux;
-        const std::int64_t gy =
-            cy + static_cast<std::int64_t>(s) * hy + static_cast<std::int64_t>(t2) * uy;
-        if (gx < 0 || gy < 0) break;
-        const std::int32_t qx = static_cast<std::int32_t>(gx >> 14),
-                           qy = static_cast<std::int32_t>(gy >> 14);
-        if (qx >= w || qy >= h) break;
-        if (qx == lx && qy == ly && t2 != t) continue;
-        lx = qx;
-        ly = qy;
-        const std::uint8_t q = img.px[qy][qx];
-        if (q != kWhite && q != kUnknown) {
-          beyond = q;
-          break;
-        }
-        if (q == kWhite) ++white;
-        ++run;
-        lx_last = qx;
-        ly_last = qy;
-      }
+    }
+    Walk wk{fx, fy, step_x_q16, step_y_q16, total};
+    std::int32_t green_y_q4 = 0;  // the carpet's running luminance along this scan line (Q4)
+    while (seek_run(carpet, wk, stop_left, &green_y_q4)) {
+      const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
+      // The pixel before the run along the scan line (the run's first pixel at the image edge).
+      const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
+      const std::int32_t below_y = wk.left == total ? y : (wk.fy - wk.step_y) >> 16;
+      ScanRun r;
+      walk_run(img, luma, stride, tag_end, green_y_q4, p, wk, r);
+      wk = r.at;
+      const std::int32_t white = r.white, bright = r.bright, run = r.pixels;
+      const std::int32_t last_x = r.last_x, last_y = r.last_y;
+      const std::uint8_t beyond = r.beyond;
       LineType type;
-      if (beyond == kGreen && run <= p.max_line_width_px && white >= p.min_line_white_px &&
-          run_has_line_width(cam, x, y, lx_last, ly_last, prev_below_x, prev_below_y, p)) {
+      if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
+          run_has_line_width(cam, x, y, last_x, last_y, below_x, below_y, p)) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
         // a wall seen with the floor behind or the carpet beyond its top): the border.
         type = LineType::kBorder;
       } else {
-        green = 0;
+        // No edge: go on from the pixel beyond the run, which starts a new stretch of carpet.
         continue;
       }
-      const std::int32_t ex = x * 16 + 8, ey = y * 16 + 8;
+      // A field line's edge point is the middle of its run (the painted line's centre, which a
+      // blurred far line's first pixel can miss by several pixels); a border's is where the
+      // floor ends.
+      const bool mid = type == LineType::kFieldLine;
+      const std::int32_t ex = mid ? (x + last_x) * 8 + 8 : x * 16 + 8;
+      const std::int32_t ey = mid ? (y + last_y) * 8 + 8 : y * 16 + 8;
       // Filter: edges of interest lie on the floor, below the horizon.
-      if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) {
-        done = true;
-        break;
+      if (!hz.valid || height_above_horizon_q4(hz, w, ex, ey) <= 0) {
+        EdgePoint& e = out.edges[out.edge_count++];
+        e.x_q4 = ex;
+        e.y_q4 = ey;
+        e.scan = static_cast<std::int16_t>(scan);
+        e.type = type;
+        e.reserved = 0;
       }
-      EdgePoint& e = out.edges[out.edge_count++];
-      e.x_q4 = ex;
-      e.y_q4 = ey;
-      e.scan = static_cast<std::int16_t>(scan);
-      e.type = type;
-      e.reserved = 0;
-      done = true;
+      break;  // the first edge ends the scan line (paper III-B)
     }
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);
@@ -224,28 +430,32 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
   for (std::int32_t i = 0; i < out.edge_count; ++i) {
     const EdgePoint& e = out.edges[i];
     int best = -1;
-    std::int64_t best_err = 0;
+    std::int32_t best_err = 0;
+    // Q4 coordinates below 2^13, scan gaps below 2^8, Q14 directions: every product below 2^28.
     for (int k = 0; k < ch.n; ++k) {
       Chain& c = ch.c[k];
       const EdgePoint& last = out.edges[c.last];
       if (c.type != e.type || e.scan - last.scan > p.max_scan_gap) continue;
-      const std::int64_t gap = e.scan - last.scan;
-      std::int64_t err;
+      const std::int32_t gap = e.scan - last.scan;
+      std::int32_t err;
       if (c.prev >= 0) {
         // Predict along the chain's last step, scaled by the scan-line gap.
         const EdgePoint& pv = out.edges[c.prev];
-        const std::int64_t steps = last.scan - pv.scan;
-        const std::int64_t dx = e.x_q4 - last.x_q4 - div_round((last.x_q4 - pv.x_q4) * gap, steps);
-        const std::int64_t dy = e.y_q4 - last.y_q4 - div_round((last.y_q4 - pv.y_q4) * gap, steps);
+        const std::int32_t steps = last.scan - pv.scan;
+        const std::int32_t px = steps == gap ? last.x_q4 - pv.x_q4
+                                             : div_round32((last.x_q4 - pv.x_q4) * gap, steps);
+        const std::int32_t py = steps == gap ? last.y_q4 - pv.y_q4
+                                             : div_round32((last.y_q4 - pv.y_q4) * gap, steps);
+        const std::int32_t dx = e.x_q4 - last.x_q4 - px;
+        const std::int32_t dy = e.y_q4 - last.y_q4 - py;
         err = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
         if (err > p.join_tolerance_q4) continue;
       } else {
         // A single point fixes no direction: accept slopes up to 3 (rise per scan spacing).
-        const std::int64_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
-        const std::int64_t along = (dx * ux + dy * uy) / kOneQ14;
+        const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
+        const std::int32_t along = (dx * ux + dy * uy) / kOneQ14;
         err = along < 0 ? -along : along;
-        if (err > 3 * static_cast<std::int64_t>(p.scan_spacing_px) * 16 * gap + p.join_tolerance_q4)
-          continue;
+        if (err > 3 * p.scan_spacing_px * 16 * gap + p.join_tolerance_q4) continue;
       }
       if (best < 0 || err < best_err) {
         best = k;
@@ -269,33 +479,86 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
     }
   }
 
-  // Fit each long enough chain.
+  // Fit each long enough chain. A chain that turns a corner (two lines meeting at a small angle
+  // in the image, which the join tolerance lets through) fits badly: it is split at the member
+  // farthest from the chord between its ends and each part is fitted again (split-and-fit).
   for (int k = 0; k < ch.n; ++k) {
     const Chain& c = ch.c[k];
     if (c.count < p.min_line_points) continue;
-    std::int32_t xs[kMaxEdgePoints], ys[kMaxEdgePoints];
-    for (int m = 0; m < c.count; ++m) {
-      xs[m] = out.edges[c.members[m]].x_q4;
-      ys[m] = out.edges[c.members[m]].y_q4;
+    struct Range {
+      std::int16_t first, last;  // member indices, inclusive
+    };
+    Range stack[kMaxSplitRanges];
+    int depth = 0;
+    stack[depth++] = Range{0, static_cast<std::int16_t>(c.count - 1)};
+    while (depth > 0) {
+      const Range r = stack[--depth];
+      const int n = r.last - r.first + 1;
+      if (n < p.min_line_points) continue;
+      std::int32_t xs[kMaxEdgePoints], ys[kMaxEdgePoints];
+      for (int m = 0; m < n; ++m) {
+        xs[m] = out.edges[c.members[r.first + m]].x_q4;
+        ys[m] = out.edges[c.members[r.first + m]].y_q4;
+      }
+      FieldLine fl{};
+      const bool fitted = fit_line(xs, ys, n, &fl);
+      // The farthest point from the fitted line (Q4): one stray edge point (a blob, the start of
+      // another line) can pull a short chain's fit while its RMS stays small.
+      std::int32_t worst_q4 = 0;
+      if (fitted) {
+        for (int m = 0; m < n; ++m) {
+          // |dx|, |dy| < 2^13 (Q4), directions Q14: the sum stays below 2^28.
+          std::int32_t d = ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
+                            (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) / kOneQ14;
+          if (d < 0) d = -d;
+          if (d > worst_q4) worst_q4 = d;
+        }
+      }
+      if (!fitted || fl.residual_q4 > p.max_residual_q4 || worst_q4 > p.max_point_offset_q4) {
+        if (!fitted || n < 2 * p.min_line_points - 1) continue;
+        // Q4 coordinates below 2^13: the cross products stay below 2^28.
+        const std::int32_t ax = xs[0], ay = ys[0];
+        const std::int32_t bx = xs[n - 1] - ax, by = ys[n - 1] - ay;
+        int split = -1;
+        std::int32_t far = -1;
+        for (int m = 1; m < n - 1; ++m) {
+          std::int32_t cr = (xs[m] - ax) * by - (ys[m] - ay) * bx;
+          if (cr < 0) cr = -cr;
+          if (cr > far) {
+            far = cr;
+            split = m;
+          }
+        }
+        if (split < 0) continue;
+        if (depth + 2 > kMaxSplitRanges) {
+          out.lines_truncated = true;
+          continue;
+        }
+        // The corner point is dropped: it may lie on either line (or between them, blurred),
+        // and on the wrong one it stretches that line past the corner. The later part is pushed
+        // first so that lines come out in scan order.
+        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split + 1), r.last};
+        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split - 1)};
+        continue;
+      }
+      if (out.line_count >= kMaxLines) {
+        out.lines_truncated = true;
+        continue;
+      }
+      fl.type = c.type;
+      fl.on_ground = pixel_to_ground(cam, fl.x0_q4, fl.y0_q4, p.max_ground_range_mm,
+                                     &fl.ground_x0_mm, &fl.ground_y0_mm) &&
+                     pixel_to_ground(cam, fl.x1_q4, fl.y1_q4, p.max_ground_range_mm,
+                                     &fl.ground_x1_mm, &fl.ground_y1_mm);
+      if (!fl.on_ground) fl.ground_x0_mm = fl.ground_y0_mm = fl.ground_x1_mm = fl.ground_y1_mm = 0;
+      out.lines[out.line_count++] = fl;
     }
-    FieldLine fl{};
-    if (!fit_line(xs, ys, c.count, &fl) || fl.residual_q4 > p.max_residual_q4) continue;
-    if (out.line_count >= kMaxLines) {
-      out.lines_truncated = true;
-      continue;
-    }
-    fl.type = c.type;
-    fl.on_ground = pixel_to_ground(cam, fl.x0_q4, fl.y0_q4, p.max_ground_range_mm, &fl.ground_x0_mm,
-                                   &fl.ground_y0_mm) &&
-                   pixel_to_ground(cam, fl.x1_q4, fl.y1_q4, p.max_ground_range_mm, &fl.ground_x1_mm,
-                                   &fl.ground_y1_mm);
-    if (!fl.on_ground) fl.ground_x0_mm = fl.ground_y0_mm = fl.ground_x1_mm = fl.ground_y1_mm = 0;
-    out.lines[out.line_count++] = fl;
   }
 
   // Intersections of pairs at a large enough angle, inside the image plus a margin.
   const std::int32_t min_sin = sin_q14(p.min_intersection_angle_urad);
   const std::int32_t margin_q4 = p.intersection_margin_px * 16;
+  const std::int32_t reach_q4 = p.intersection_reach_px * 16;
   for (int a = 0; a < out.line_count; ++a)
     for (int b = a + 1; b < out.line_count; ++b) {
       const FieldLine& la = out.lines[a];
@@ -314,6 +577,9 @@ LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Hor
       const std::int64_t iy = la.mean_y_q4 + div_round(s_q4 * la.dir_y_q14, kOneQ14);
       if (ix < -margin_q4 || iy < -margin_q4 || ix > w * 16 + margin_q4 || iy > h * 16 + margin_q4)
         continue;
+      // Position: the crossing lies on both fitted segments or within the margin of their ends; two
+      // short pieces extrapolated far beyond their points cross anywhere.
+      if (!near_segment(la, ix, iy, reach_q4) || !near_segment(lb, ix, iy, reach_q4)) continue;
       LineIntersection& li = out.intersections[out.intersection_count++];
       li.line_a = static_cast<std::uint8_t>(a);
       li.line_b = static_cast<std::uint8_t>(b);

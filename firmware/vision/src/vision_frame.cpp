@@ -46,7 +46,7 @@ FrameStatus run_pipeline(const YCbCrFrame& f, const CameraPose& pose, const Defa
 
   recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects,
                     &ws.labels);
-  if (detect_lines(ws.labels, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
+  if (detect_lines(ws.labels, &f, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
     clear_result(out);
     out.status = FrameStatus::kBadParams;
     return out.status;

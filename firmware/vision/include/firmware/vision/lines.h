@@ -1,21 +1,30 @@
-// Field-line and border detection on the label image (paper III-B).
+// Field-line and border detection on the label image and the frame's Y band (paper III-B).
 //
 // Scan lines 4 px apart (scan_spacing_px), perpendicular to the horizon so that they stay vertical
-// in the world when the camera rolls, are walked from the bottom of the image upwards. Each stops
-// at its first accepted edge: green then white then green again is a field line when the white
-// run, projected onto the floor, is about as wide as a painted line (line_width_mm; a wall's face
-// projects many times wider), and otherwise the border; green then white with no green beyond
-// (a white run of at least min_border_white_px, then any other colour or the image end) is the
-// border. Heuristic filters:
-// at least min_green_px green before the white, and the edge point below the horizon (lines are on
-// the floor). Edge points of neighbouring scan lines are chained when they continue a straight
-// line within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
+// in the world when the camera rolls, are walked from the bottom of the image upwards: each is
+// clipped to the image analytically and stepped one pixel at a time along its major axis in
+// 32-bit Q16, and the search ends just past the horizon. Each stops at its first accepted edge:
+// green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
+// than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
+// cube labels green), then green again is a field line when the run, projected onto the floor, is
+// about as wide as a painted line (line_width_mm; a wall's face projects many times wider), and
+// otherwise the border; green then white with no green beyond (a white run of at least
+// min_border_white_px, then any other colour or the image end) is the border. A field line's edge
+// point is its run's middle, a border's the floor's last pixel. Heuristic filters: at least
+// min_green_px green before the white, and the edge point below the horizon (lines are on the
+// floor). Edge points of neighbouring scan lines are chained when they continue a straight line
+// within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
 // (orthogonal fit: the principal axis of the points' covariance) and kept when the RMS residual is
-// below max_residual_q4. Pairs of lines meeting at more than min_intersection_angle and inside the
-// image (plus a margin) give intersections. Lines and intersections are reported in image
-// coordinates and, through the camera pose, on the floor relative to the robot.
+// below max_residual_q4 and no point is farther than max_point_offset_q4; a chain that fails is
+// split at its point farthest from its chord (a corner) and the parts are fitted again. Pairs of
+// lines meeting at more than min_intersection_angle, inside the image (plus a margin) and within
+// intersection_reach_px of both segments give intersections. Lines and intersections are reported
+// in image coordinates and, through the camera pose, on the floor relative to the robot.
 // Capacities: kMaxScanLines covers the image diagonal at 4 px; kMaxChains, kMaxLines,
-// kMaxIntersections below. Overflow of any of them is flagged in LineResult and drops the extra.
+// kMaxIntersections, kMaxSplitRanges below. Overflow of any of them is flagged in LineResult and
+// drops the extra. Memory: the result below (~2.8 KB) plus ~6 KB of stack (chains, fit buffers).
+// Scaling: every product in the scan and the chaining stays in 32 bits (bounds in the source);
+// fits and intersections use 64-bit sums.
 // Units: pixels Q4, directions Q14 unit vectors, angles micro-radians, floor positions mm.
 #ifndef AIBO_FIRMWARE_VISION_LINES_H
 #define AIBO_FIRMWARE_VISION_LINES_H
@@ -30,13 +39,28 @@ namespace aibo::vision {
 // The 208x160 diagonal is 263 px; at the smallest spacing allowed (2 px) that is 132 scan lines.
 inline constexpr int kMaxScanLines = 136;
 inline constexpr int kMinScanSpacingPx = 2;
+// Wider spacing than a quarter of the image width sees no line; the bound keeps the chain
+// tolerances' products in 32 bits.
+inline constexpr int kMaxScanSpacingPx = 52;
 // One edge point per scan line at most.
 inline constexpr int kMaxEdgePoints = kMaxScanLines;
 // Open chains at a time: a view holds a handful of lines (the paper's fields: at most about six in
 // view); 16 leaves room for noise chains.
 inline constexpr int kMaxChains = 16;
 inline constexpr int kMaxLines = 8;
+// Pending parts of one chain while it is split at corners: each split pushes two parts and pops
+// one, so a chain of n points needs at most n / (min_line_points - 1) + 1 entries; 16 covers the
+// longest chain (136 points) split into lines of at least 9 points, or any chain of 45 points at
+// the minimum of 4. Beyond that the part is dropped and lines_truncated is set.
+inline constexpr int kMaxSplitRanges = 16;
 inline constexpr int kMaxIntersections = kMaxLines * (kMaxLines - 1) / 2;  // every pair
+
+// Largest accepted line_width_mm: keeps the squared floor-width comparison inside 64 bits.
+inline constexpr std::int32_t kMaxLineWidthMm = 1 << 24;
+
+// Largest intersection margin / reach: far beyond the image diagonal, and it keeps the reach
+// products (Q4 x Q14) in range.
+inline constexpr std::int32_t kMaxIntersectionReachPx = 4096;
 
 enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
@@ -50,13 +74,27 @@ struct LineParams {
   std::int32_t line_width_mm = 25;
   // White pixels a field line's run must hold; the rest may be unknown (blur-mixed) pixels.
   std::int32_t min_line_white_px = 1;
+  // Luminance test (only with the frame's Y band): a carpet-labelled or unknown pixel counts as
+  // paint when its Y exceeds the carpet's running level along the scan line by at least
+  // min_line_contrast_y and by min_line_contrast_pct percent of that level. A far line thinner
+  // than a pixel is blurred into carpet-coloured pixels that the cube labels green, yet they are
+  // still far brighter than the carpet (lab: carpet Y 45-57, such a line 75-110, paint 130-160).
+  std::int32_t min_line_contrast_y = 16;
+  std::int32_t min_line_contrast_pct = 40;
   std::int32_t min_border_white_px = 4;
   std::int32_t join_tolerance_q4 = 3 * 16;
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
   std::int32_t min_line_points = 4;
-  std::int32_t max_residual_q4 = 24;                  // 1.5 px RMS
+  std::int32_t max_residual_q4 = 16;                  // 1 px RMS
+  // No point of a line farther from it than this (edge points of a straight edge sampled at
+  // pixel centres stray by at most about a pixel); a chain with one is split or dropped.
+  std::int32_t max_point_offset_q4 = 32;              // 2 px
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   std::int32_t intersection_margin_px = 16;
+  // The crossing must lie on both fitted segments or at most this far beyond their ends: the
+  // first-edge scan loses a stem's last scan lines before a T (the bar in front hides them), while
+  // chords of the centre circle cross far beyond their ends.
+  std::int32_t intersection_reach_px = 24;
   std::int32_t max_ground_range_mm = 6000;
 };
 
@@ -100,12 +138,16 @@ struct LineResult {
   bool lines_truncated;
 };
 
-enum class LineStatus : std::uint8_t { kOk = 0, kBadParams = 1 };
+// kBadFrame: a label image of no or oversized dimensions, or a Y band that does not match it.
+enum class LineStatus : std::uint8_t { kOk = 0, kBadParams = 1, kBadFrame = 2 };
 
 // Least-squares line through points (Q4): the orthogonal fit shared by the detector and its tests.
 // Returns false for fewer than two distinct points.
 bool fit_line(const std::int32_t* x_q4, const std::int32_t* y_q4, std::int32_t n, FieldLine* out);
 
+// yuv: the frame the labels came from, for the luminance test; nullptr scans the labels alone.
+LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const CameraFrame& cam,
+                        const Horizon& horizon, const LineParams& params, LineResult& out);
 LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& horizon,
                         const LineParams& params, LineResult& out);
 
