@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -130,6 +131,86 @@ TEST(Segmentation, FusedPassEqualsSeparatePassesOnOverflowAndSmallLayers) {
       EXPECT_EQ(std::memcmp(ra->row_start, rb->row_start, sizeof ra->row_start[0] * (h + 1)), 0);
     }
   }
+}
+
+// The word path of the fused pass (OPEN-R layout, 4-aligned rows, dense cube: four pixels per
+// word load, indices of two pixels built in one register, byte lanes in the CPU's byte order)
+// against segment_frame() + encode_runs() (cube.lookup() pixel by pixel). Random bytes reach
+// every cube cell and every bit of each band; cubes of several resolutions and both dense
+// packings; a buffer offset by 1..3 bytes (the byte path) and by 4; with and without the tag row;
+// masks; and random labels (~30,000 runs) that overflow the run pool.
+template <typename Cube>
+void expect_word_path_equals_separate_passes(std::uint32_t seed) {
+  std::uint32_t s = seed;
+  auto next = [&s] {
+    s = s * 1664525u + 1013904223u;
+    return s >> 24;
+  };
+  auto cube = std::make_unique<Cube>();
+  // Mostly large uniform volumes (long runs), some speckle; cells outside 0..8 are not possible
+  // through fill(), so the raw bytes get a few 0xff cells (never encoded) too.
+  cube->fill([&](std::uint32_t iy, std::uint32_t icb, std::uint32_t icr) {
+    const std::uint32_t r = next();
+    if (r < 8) return static_cast<Label>(r % 9);
+    return static_cast<Label>((iy * 3 + (icb >> 2) + (icr >> 3)) % 9);
+  });
+  if constexpr (Cube::kPacking == CubePacking::kByte) {
+    for (std::uint32_t i = 0; i < Cube::kCells; i += 997) cube->dense_bytes_mut()[i] = 0xff;
+  }
+  constexpr int kW = 208, kH = 160, kStride = 6 * kW;
+  std::vector<std::uint8_t> buf(kStride * kH + 8);
+  auto a = std::make_unique<LabelImage>();
+  auto b = std::make_unique<LabelImage>();
+  auto ra = std::make_unique<RunList>();
+  auto rb = std::make_unique<RunList>();
+  for (int content = 0; content < 2; ++content) {
+    // 0: smooth bands (long runs); 1: random bytes (every cell, pool overflow).
+    for (int y = 0; y < kH; ++y)
+      for (int k = 0; k < kStride; ++k) {
+        const int x = k % kW;
+        buf[static_cast<std::size_t>(y * kStride + k)] =
+            content == 1 ? static_cast<std::uint8_t>(next())
+                         : static_cast<std::uint8_t>((x * (k / kW + 1) + y * 3) & 0xff);
+      }
+    for (int offset : {0, 4, 1, 3}) {
+      for (bool tag : {true, false}) {
+        for (LabelMask mask : {kAllLabels, kObjectLabels, static_cast<LabelMask>(0xffff)}) {
+          SCOPED_TRACE(testing::Message() << "content " << content << " offset " << offset
+                                          << " tag " << tag << " mask " << mask);
+          YCbCrFrame f;
+          f.y = buf.data() + offset;
+          f.cr = f.y + kW;
+          f.cb = f.y + 2 * kW;
+          f.width = kW;
+          f.height = kH;
+          f.row_stride = kStride;
+          f.tag_row = tag;
+          segment_frame(f, *cube, *a);
+          encode_runs(*a, mask, *ra);
+          std::memset(b->px, 0xee, sizeof b->px);
+          AIBO_EXPECT_NO_ALLOC(segment_and_encode(f, *cube, mask, *b, *rb));
+          if (content == 1 && mask != kObjectLabels) {
+            EXPECT_TRUE(ra->truncated);
+          }
+          for (int y = 0; y < kH; ++y) ASSERT_EQ(std::memcmp(a->px[y], b->px[y], kW), 0) << y;
+          ASSERT_EQ(ra->count, rb->count);
+          ASSERT_EQ(ra->rows_complete, rb->rows_complete);
+          ASSERT_EQ(ra->truncated, rb->truncated);
+          ASSERT_EQ(std::memcmp(ra->runs, rb->runs, sizeof(aibo::vision::Run) * ra->count), 0);
+          ASSERT_EQ(std::memcmp(ra->row_start, rb->row_start, sizeof ra->row_start[0] * (kH + 1)),
+                    0);
+        }
+      }
+    }
+  }
+}
+
+TEST(Segmentation, WordPathEqualsSeparatePasses) {
+  expect_word_path_equals_separate_passes<DefaultCube>(1);
+  expect_word_path_equals_separate_passes<Cube16Y64Byte>(2);
+  expect_word_path_equals_separate_passes<Cube64Nibble>(3);
+  expect_word_path_equals_separate_passes<ColourCube<CubeFormat<3, 2, 5, CubePacking::kByte>>>(4);
+  expect_word_path_equals_separate_passes<ColourCube<CubeFormat<1, 8, 8, CubePacking::kNibble>>>(5);
 }
 
 // The five real ERS-7 frames through the imported 7general.tm (host: the frames are PNGs).

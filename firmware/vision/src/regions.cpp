@@ -4,22 +4,30 @@ namespace aibo::vision {
 
 namespace {
 
-std::uint16_t find_root(Run* runs, std::uint16_t i) {
-  while (runs[i].parent != i) {
-    runs[i].parent = runs[runs[i].parent].parent;  // path halving
-    i = runs[i].parent;
+// Path halving. Parents only ever point to lower indices (unions link the higher root under the
+// lower one), so a set's root is its lowest run.
+inline std::uint32_t find_root(Run* runs, std::uint32_t i) {
+  std::uint32_t p = runs[i].parent;
+  while (p != i) {
+    const std::uint32_t gp = runs[p].parent;
+    runs[i].parent = static_cast<std::uint16_t>(gp);
+    i = gp;
+    p = runs[i].parent;
   }
   return i;
 }
 
-void unite(Run* runs, std::uint16_t a, std::uint16_t b) {
-  const std::uint16_t ra = find_root(runs, a), rb = find_root(runs, b);
-  if (ra == rb) return;
-  if (ra < rb) {
-    runs[rb].parent = ra;
-  } else {
-    runs[ra].parent = rb;
+// Unites run i's set with the set whose root is `root` (a root, kept in a register by the caller);
+// returns the root of the union.
+inline std::uint32_t unite_root(Run* runs, std::uint32_t i, std::uint32_t root) {
+  const std::uint32_t ri = find_root(runs, i);
+  if (ri == root) return root;
+  if (ri < root) {
+    runs[root].parent = static_cast<std::uint16_t>(ri);
+    return ri;
   }
+  runs[ri].parent = static_cast<std::uint16_t>(root);
+  return root;
 }
 
 }  // namespace
@@ -29,12 +37,11 @@ RegionStatus form_regions(RunList& list, std::int32_t gap, RegionList& out) {
   out.truncated = false;
   if (gap < 0 || gap > kMaxMergeGapPx) return RegionStatus::kBadGap;
   Run* runs = list.runs;
-  for (std::uint32_t i = 0; i < list.count; ++i) {
-    runs[i].parent = static_cast<std::uint16_t>(i);
-    runs[i].region = kNoRegion;
-  }
+  // Pass 1, row by row: reset the row's sets (a list may be formed again, with another gap), merge
+  // within the row (gap > 0), then with the previous row.
   for (std::int32_t y = 0; y < list.rows_complete; ++y) {
     const std::uint32_t b0 = list.row_start[y], b1 = list.row_start[y + 1];
+    for (std::uint32_t j = b0; j < b1; ++j) runs[j].parent = static_cast<std::uint16_t>(j);
     // Same row: neighbours within the gap (runs of one row are sorted and disjoint).
     if (gap > 0) {
       for (std::uint32_t j = b0; j + 1 < b1; ++j) {
@@ -43,7 +50,7 @@ RegionStatus form_regions(RunList& list, std::int32_t gap, RegionList& out) {
         // Any later run of the same label within the gap; runs between them are other labels.
         for (std::uint32_t m = k; m < b1 && runs[m].x - end_j <= gap; ++m) {
           if (runs[m].label == runs[j].label) {
-            unite(runs, static_cast<std::uint16_t>(j), static_cast<std::uint16_t>(m));
+            unite_root(runs, j, find_root(runs, m));
             break;
           }
         }
@@ -56,51 +63,62 @@ RegionStatus form_regions(RunList& list, std::int32_t gap, RegionList& out) {
     std::uint32_t i0 = list.row_start[y - 1];
     const std::uint32_t a1 = b0;
     for (std::uint32_t j = b0; j < b1; ++j) {
-      const std::int32_t b_lo = runs[j].x;
-      const std::int32_t b_hi = runs[j].x + runs[j].length - 1;
+      const Run rj = runs[j];
+      const std::int32_t b_lo = rj.x;
+      const std::int32_t b_hi = rj.x + rj.length - 1;
       while (i0 < a1 && runs[i0].x + runs[i0].length - 1 + gap < b_lo) ++i0;
+      std::uint32_t root = gap > 0 ? find_root(runs, j) : j;  // gap 0: j is still alone
       for (std::uint32_t i = i0; i < a1 && runs[i].x - gap <= b_hi; ++i)
-        if (runs[i].label == runs[j].label)
-          unite(runs, static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(j));
+        if (runs[i].label == rj.label) root = unite_root(runs, i, root);
     }
   }
-  // Resolve the sets and build the regions in one pass. A root is its set's lowest index, so it is
-  // met before any other member.
+  // Pass 2: regions in the order of their first run. A root is its set's lowest run, and every
+  // other run's parent is a lower run of its set, already given the set's region: no root search.
   for (std::uint32_t i = 0; i < list.count; ++i) {
-    const std::uint16_t root = find_root(runs, static_cast<std::uint16_t>(i));
-    std::uint16_t ri = runs[root].region;
-    if (root == i) {
+    Run& run = runs[i];
+    const std::uint32_t parent = run.parent;
+    std::uint32_t ri;
+    const std::uint32_t len = run.length;
+    const std::uint32_t x = run.x;
+    if (parent == i) {
       if (out.count >= kMaxRegions) {
         out.truncated = true;
+        run.region = kNoRegion;
         continue;
       }
       ri = out.count++;
+      run.region = static_cast<std::uint16_t>(ri);
       Region& r = out.regions[ri];
-      r = Region{};
+      r.sum_x = len * (2u * x + len - 1u);  // twice the sum, halved below
+      r.sum_y = len * run.y;
+      r.pixels = static_cast<std::uint16_t>(len);
+      r.run_count = 1;
       r.first_run = static_cast<std::uint16_t>(i);
-      r.label = runs[i].label;
-      r.x_min = runs[i].x;
-      r.x_max = runs[i].x;
-      r.y_min = runs[i].y;
-      r.y_max = runs[i].y;
+      r.label = run.label;
+      r.reserved = 0;
+      r.x_min = run.x;
+      r.x_max = static_cast<std::uint8_t>(x + len - 1u);
+      r.y_min = run.y;
+      r.y_max = run.y;
+      continue;
     }
+    ri = runs[parent].region;
+    run.region = static_cast<std::uint16_t>(ri);
     if (ri == kNoRegion) continue;
-    runs[i].region = ri;
     Region& r = out.regions[ri];
-    const Run& run = runs[i];
-    const std::uint32_t len = run.length;
     r.pixels = static_cast<std::uint16_t>(r.pixels + len);
     ++r.run_count;
-    r.sum_x += len * run.x + (len * (len - 1u)) / 2u;
+    r.sum_x += len * (2u * x + len - 1u);
     r.sum_y += len * run.y;
-    const std::uint8_t x_last = static_cast<std::uint8_t>(run.x + len - 1u);
+    const std::uint8_t x_last = static_cast<std::uint8_t>(x + len - 1u);
     if (run.x < r.x_min) r.x_min = run.x;
     if (x_last > r.x_max) r.x_max = x_last;
-    if (run.y > r.y_max) r.y_max = run.y;  // y_min is the first run's row
+    r.y_max = run.y;  // rows come in order: a later run is never higher
   }
   for (std::uint32_t k = 0; k < out.count; ++k) {
     Region& r = out.regions[k];
     const std::uint32_t p = r.pixels;
+    r.sum_x >>= 1;
     r.centroid_x_q4 = static_cast<std::uint16_t>((r.sum_x * 16u + p / 2u) / p);
     r.centroid_y_q4 = static_cast<std::uint16_t>((r.sum_y * 16u + p / 2u) / p);
     const std::uint32_t area = (static_cast<std::uint32_t>(r.x_max - r.x_min) + 1u) *

@@ -107,6 +107,17 @@ class ColourCube {
     return cell(cell_of(y, kYBits), cell_of(cb, kCbBits), cell_of(cr, kCrBits));
   }
 
+  // The cell at a dense index (index() above); dense packings only. The segmentation loop builds
+  // index() from word loads of four pixels at a time (run_length.h) and reads the cell with this.
+  Label at_index(std::uint32_t i) const {
+    static_assert(kPacking != CubePacking::kTwoLevel, "dense packings only");
+    if constexpr (kPacking == CubePacking::kByte) {
+      return static_cast<Label>(cells_[i]);
+    } else {
+      return static_cast<Label>((cells_[i >> 1] >> ((i & 1u) * 4u)) & 0xfu);
+    }
+  }
+
   Label cell(std::uint32_t iy, std::uint32_t icb, std::uint32_t icr) const {
     if constexpr (kPacking == CubePacking::kByte) {
       return static_cast<Label>(cells_[index(iy, icb, icr)]);

@@ -70,8 +70,10 @@ namespace run_detail {
 // all of it (one function to profile; issue 5's stage map names functions).
 #if defined(__GNUC__)
 #define AIBO_VISION_ALWAYS_INLINE inline __attribute__((always_inline))
+#define AIBO_VISION_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define AIBO_VISION_ALWAYS_INLINE inline
+#define AIBO_VISION_LAMBDA_INLINE
 #endif
 
 template <int kOpenRWidth, typename Cube>
@@ -130,6 +132,153 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row(const std::uint8_t* y, const s
   return true;
 }
 
+// The word path: the OPEN-R layout (Y, Cr, Cb bands of one row at +0, +w, +2w, rows 6w apart)
+// with 4-aligned rows and a dense cube whose Cb and Cr cells fit 16 bits. It reads four pixels of
+// each band with one word load and builds the cube indices of two pixels at once in one register
+// (their Cb|Cr fields 16 bits apart), so a pixel costs about 12 instructions instead of 20
+// (docs/budget.md, "Where the time goes"). Byte lane j of a word is pixel j on a little-endian
+// CPU and pixel 3 - j on a big-endian one; both give the same indices (tested on both).
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && \
+    __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+inline constexpr bool kBigEndian = true;
+#else
+inline constexpr bool kBigEndian = false;
+#endif
+
+template <int S>
+constexpr std::uint32_t shift_by(std::uint32_t v) {
+  if constexpr (S >= 0) {
+    return v << S;
+  } else {
+    return v >> (-S);
+  }
+}
+
+template <typename Cube>
+inline constexpr bool kWordPathFits = Cube::kPacking != CubePacking::kTwoLevel &&
+                                      Cube::kCbBits + Cube::kCrBits <= 16;
+
+// A label no pixel has (labels are bytes): the state before a row's first pixel.
+inline constexpr std::uint32_t kNoPixelLabel = 0x100u;
+
+template <typename Cube>
+struct WordIndex {
+  static constexpr int kY = Cube::kYBits, kCb = Cube::kCbBits, kCr = Cube::kCrBits;
+  static constexpr std::uint32_t cell_mask(int bits) { return (0xffu << (8 - bits)) & 0xffu; }
+  static constexpr std::uint32_t kCrEven = cell_mask(kCr) * 0x00010001u;
+  static constexpr std::uint32_t kCbEven = cell_mask(kCb) * 0x00010001u;
+  static constexpr std::uint32_t kField = (1u << (kCb + kCr)) - 1u;
+  // Cube index of the pixel in byte lane J (bits 8J..8J+7) of the three band words, given the
+  // packed Cb|Cr fields of lanes 0 and 2 (`even`) or 1 and 3 (`odd`).
+  template <int J>
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t lane(std::uint32_t yw, std::uint32_t even,
+                                                      std::uint32_t odd) {
+    const std::uint32_t pair = (J & 1) ? odd : even;
+    const std::uint32_t field = (J & 2) ? pair >> 16 : pair & kField;
+    return shift_by<kCb + kCr - (8 - kY) - 8 * J>(yw & (cell_mask(kY) << (8 * J))) | field;
+  }
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t even(std::uint32_t cbw, std::uint32_t crw) {
+    return shift_by<-(8 - kCr)>(crw & kCrEven) | shift_by<kCb + kCr - 8>(cbw & kCbEven);
+  }
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t odd(std::uint32_t cbw, std::uint32_t crw) {
+    return shift_by<-(16 - kCr)>(crw & (kCrEven << 8)) |
+           shift_by<kCb + kCr - 16>(cbw & (kCbEven << 8));
+  }
+};
+
+// One OPEN-R row by the word path, 8 pixels an iteration, runs detected as in segment_encode_row.
+// `y` is 4-aligned; kW is a multiple of 8. Each iteration issues RM7000 `pref` for the next row's
+// three bands at the same x (one row, ~2,500 cycles, ahead), addressed from the pointer the band
+// loads use; so the caller never sends the frame's last row here (its next row is past the buffer).
+template <int kW, typename Cube>
+AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, const Cube& cube,
+                                                        std::uint8_t* o, std::int32_t row,
+                                                        LabelMask mask, RunList& out) {
+  static_assert(kW % 8 == 0, "8 pixels an iteration");
+  using Ix = WordIndex<Cube>;
+  constexpr std::int32_t kStride = 6 * kW;
+  const std::uint32_t first = out.count;
+  std::uint32_t n = first;
+  bool ok = true;
+  std::int32_t start = 0;
+  auto emit = [&](std::uint32_t l, std::int32_t end) AIBO_VISION_LAMBDA_INLINE {
+    if (l >= kLabelCount || ((mask >> l) & 1u) == 0) return;
+    if (n >= static_cast<std::uint32_t>(kMaxRuns)) {
+      ok = false;
+      return;
+    }
+    Run& r = out.runs[n++];
+    r.parent = static_cast<std::uint16_t>(n - 1);
+    r.region = kNoRegion;
+    r.x = static_cast<std::uint8_t>(start);
+    r.y = static_cast<std::uint8_t>(row);
+    r.length = static_cast<std::uint8_t>(end - start);
+    r.label = static_cast<std::uint8_t>(l);
+  };
+  const std::uint8_t* p = y;
+  std::uint8_t* q = o;
+  const std::uint8_t* const end = y + kW;
+  std::uint32_t prev = kNoPixelLabel;
+  // Four pixels from one word of each band: labels stored, label changes end runs.
+  auto quad = [&](const std::uint8_t* b, std::uint8_t* w, std::int32_t x0)
+                  AIBO_VISION_LAMBDA_INLINE {
+    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(b, 4));
+    std::uint32_t yw, crw, cbw;
+    std::memcpy(&yw, a, 4);
+    std::memcpy(&crw, a + kW, 4);
+    std::memcpy(&cbw, a + 2 * kW, 4);
+    const std::uint32_t ev = Ix::even(cbw, crw), od = Ix::odd(cbw, crw);
+    const std::uint32_t i0 = Ix::template lane<kBigEndian ? 3 : 0>(yw, ev, od);
+    const std::uint32_t i1 = Ix::template lane<kBigEndian ? 2 : 1>(yw, ev, od);
+    const std::uint32_t i2 = Ix::template lane<kBigEndian ? 1 : 2>(yw, ev, od);
+    const std::uint32_t i3 = Ix::template lane<kBigEndian ? 0 : 3>(yw, ev, od);
+    const std::uint32_t l0 = label_index(cube.at_index(i0));
+    const std::uint32_t l1 = label_index(cube.at_index(i1));
+    const std::uint32_t l2 = label_index(cube.at_index(i2));
+    const std::uint32_t l3 = label_index(cube.at_index(i3));
+    w[0] = static_cast<std::uint8_t>(l0);
+    w[1] = static_cast<std::uint8_t>(l1);
+    w[2] = static_cast<std::uint8_t>(l2);
+    w[3] = static_cast<std::uint8_t>(l3);
+    if (__builtin_expect(l0 != prev, 0)) {
+      emit(prev, x0);
+      start = x0;
+    }
+    if (__builtin_expect(l1 != l0, 0)) {
+      emit(l0, x0 + 1);
+      start = x0 + 1;
+    }
+    if (__builtin_expect(l2 != l1, 0)) {
+      emit(l1, x0 + 2);
+      start = x0 + 2;
+    }
+    if (__builtin_expect(l3 != l2, 0)) {
+      emit(l2, x0 + 3);
+      start = x0 + 3;
+    }
+    prev = l3;
+  };
+  do {
+    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(p, 4));
+    __builtin_prefetch(a + kStride, 0, 1);
+    __builtin_prefetch(a + kStride + kW, 0, 1);
+    __builtin_prefetch(a + kStride + 2 * kW, 0, 1);
+    const std::int32_t x0 = static_cast<std::int32_t>(a - y);
+    quad(a, q, x0);
+    quad(a + 4, q + 4, x0 + 4);
+    p += 8;
+    q += 8;
+  } while (p != end);
+  emit(prev, kW);
+  if (!ok) {
+    out.count = static_cast<std::uint16_t>(first);
+    return false;
+  }
+  out.row_start[row] = static_cast<std::uint16_t>(first);
+  out.count = static_cast<std::uint16_t>(n);
+  return true;
+}
+
 template <typename Cube>
 AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, const Cube& cube,
                                                        LabelMask mask, LabelImage& img,
@@ -141,6 +290,10 @@ AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, cons
   bool full = false;
   constexpr std::int32_t kW = hal::openr::kWidth;
   const bool openr_h = f.width == kW && f.cr == f.y + kW && f.cb == f.y + 2 * kW;
+  bool words = false;
+  if constexpr (kWordPathFits<Cube>) {
+    words = openr_h && f.row_stride == 6 * kW && reinterpret_cast<std::uintptr_t>(f.y) % 4u == 0;
+  }
   for (std::int32_t row = 0; row < f.height; ++row) {
     const std::size_t off = static_cast<std::size_t>(row) * static_cast<std::size_t>(f.row_stride);
     const std::uint8_t* y = f.y + off;
@@ -150,7 +303,20 @@ AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, cons
     const bool tag = f.tag_row && row == f.height - 1;
     // The tag row is labelled first and encoded after its tag pixels are cleared.
     const bool encode_now = !full && !tag;
-    const bool ok = openr_h ? run_detail::segment_encode_row<kW>(y, cb, cr, f.width, cube, o, row,
+    bool ok;
+    if constexpr (kWordPathFits<Cube>) {
+      // The frame's last row takes the byte path: its prefetch would point past the buffer.
+      if (words && encode_now && row + 1 < f.height) {
+        ok = run_detail::segment_encode_row_words<kW>(y, cube, o, row, mask, out);
+        if (ok) {
+          done = row + 1;
+        } else {
+          full = true;
+        }
+        continue;
+      }
+    }
+    ok = openr_h ? run_detail::segment_encode_row<kW>(y, cb, cr, f.width, cube, o, row,
                                                                  mask, encode_now, out)
                             : run_detail::segment_encode_row<0>(y, cb, cr, f.width, cube, o, row,
                                                                 mask, encode_now, out);
