@@ -205,6 +205,32 @@ void expect_word_path_equals_separate_passes(std::uint32_t seed) {
   }
 }
 
+// The word path stores four labels at once: a label image that is only 2-aligned (its alignment
+// as a type) takes the byte path and gives the same result.
+TEST(Segmentation, WordPathNeedsAnAlignedLabelImage) {
+  host::SceneSpec spec;
+  const auto bytes = host::to_openr_frame(host::synthetic_scene(spec, nullptr));
+  YCbCrFrame f;
+  ASSERT_EQ(openr_frame_view(bytes.data(), bytes.size(), 24, 208, 160, &f), FrameStatus::kOk);
+  auto cube = std::make_unique<DefaultCube>();
+  cube->fill([](std::uint32_t iy, std::uint32_t icb, std::uint32_t icr) {
+    return static_cast<Label>((iy / 4 + icb / 8 + icr / 8) % 9);
+  });
+  static_assert(alignof(LabelImage) <= 2, "the test needs a 2-aligned label image");
+  std::vector<std::uint32_t> storage(sizeof(LabelImage) / 4 + 2);
+  auto* odd = new (reinterpret_cast<std::uint8_t*>(storage.data()) + 2) LabelImage;
+  auto a = std::make_unique<LabelImage>();
+  auto ra = std::make_unique<RunList>();
+  auto rb = std::make_unique<RunList>();
+  segment_and_encode(f, *cube, kAllLabels, *a, *ra);
+  segment_and_encode(f, *cube, kAllLabels, *odd, *rb);
+  EXPECT_GT(ra->count, 100);
+  EXPECT_EQ(std::memcmp(a->px, odd->px, sizeof a->px), 0);
+  ASSERT_EQ(ra->count, rb->count);
+  EXPECT_EQ(std::memcmp(ra->runs, rb->runs, sizeof(aibo::vision::Run) * ra->count), 0);
+  odd->~LabelImage();
+}
+
 TEST(Segmentation, WordPathEqualsSeparatePasses) {
   expect_word_path_equals_separate_passes<DefaultCube>(1);
   expect_word_path_equals_separate_passes<Cube16Y64Byte>(2);

@@ -158,9 +158,6 @@ template <typename Cube>
 inline constexpr bool kWordPathFits = Cube::kPacking != CubePacking::kTwoLevel &&
                                       Cube::kCbBits + Cube::kCrBits <= 16;
 
-// A label no pixel has (labels are bytes): the state before a row's first pixel.
-inline constexpr std::uint32_t kNoPixelLabel = 0x100u;
-
 template <typename Cube>
 struct WordIndex {
   static constexpr int kY = Cube::kYBits, kCb = Cube::kCbBits, kCr = Cube::kCrBits;
@@ -187,7 +184,7 @@ struct WordIndex {
 };
 
 // One OPEN-R row by the word path, 8 pixels an iteration, runs detected as in segment_encode_row.
-// `y` is 4-aligned; kW is a multiple of 8. Each iteration issues RM7000 `pref` for the next row's
+// `y` and `o` are 4-aligned; kW is a multiple of 8. Each iteration issues RM7000 `pref` for the next row's
 // three bands at the same x (one row, ~2,500 cycles, ahead), addressed from the pointer the band
 // loads use; so the caller never sends the frame's last row here (its next row is past the buffer).
 template <int kW, typename Cube>
@@ -218,45 +215,48 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, c
   const std::uint8_t* p = y;
   std::uint8_t* q = o;
   const std::uint8_t* const end = y + kW;
-  std::uint32_t prev = kNoPixelLabel;
-  // Four pixels from one word of each band: labels stored, label changes end runs.
-  auto quad = [&](const std::uint8_t* b, std::uint8_t* w, std::int32_t x0)
+  // The row's first label, as segment_encode_row starts; `run4` = it in all four bytes: a quad
+  // whose four labels equal the running label is one compare.
+  std::uint32_t prev = label_index(cube.lookup(y[0], y[2 * kW], y[kW]));
+  std::uint32_t run4 = prev * 0x01010101u;
+  // Four pixels from one word of each band: labels stored as one word, label changes end runs.
+  auto quad = [&](const std::uint8_t* b, std::uint8_t* wb, std::int32_t x0)
                   AIBO_VISION_LAMBDA_INLINE {
     const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(b, 4));
+    std::uint8_t* w = static_cast<std::uint8_t*>(__builtin_assume_aligned(wb, 4));
     std::uint32_t yw, crw, cbw;
     std::memcpy(&yw, a, 4);
     std::memcpy(&crw, a + kW, 4);
     std::memcpy(&cbw, a + 2 * kW, 4);
     const std::uint32_t ev = Ix::even(cbw, crw), od = Ix::odd(cbw, crw);
-    const std::uint32_t i0 = Ix::template lane<kBigEndian ? 3 : 0>(yw, ev, od);
-    const std::uint32_t i1 = Ix::template lane<kBigEndian ? 2 : 1>(yw, ev, od);
-    const std::uint32_t i2 = Ix::template lane<kBigEndian ? 1 : 2>(yw, ev, od);
-    const std::uint32_t i3 = Ix::template lane<kBigEndian ? 0 : 3>(yw, ev, od);
-    const std::uint32_t l0 = label_index(cube.at_index(i0));
-    const std::uint32_t l1 = label_index(cube.at_index(i1));
-    const std::uint32_t l2 = label_index(cube.at_index(i2));
-    const std::uint32_t l3 = label_index(cube.at_index(i3));
-    w[0] = static_cast<std::uint8_t>(l0);
-    w[1] = static_cast<std::uint8_t>(l1);
-    w[2] = static_cast<std::uint8_t>(l2);
-    w[3] = static_cast<std::uint8_t>(l3);
-    if (__builtin_expect(l0 != prev, 0)) {
+    // Lane j of the words and of the label word is pixel j (little-endian) or 3 - j (big-endian).
+    const std::uint32_t m0 = label_index(cube.at_index(Ix::template lane<0>(yw, ev, od)));
+    const std::uint32_t m1 = label_index(cube.at_index(Ix::template lane<1>(yw, ev, od)));
+    const std::uint32_t m2 = label_index(cube.at_index(Ix::template lane<2>(yw, ev, od)));
+    const std::uint32_t m3 = label_index(cube.at_index(Ix::template lane<3>(yw, ev, od)));
+    const std::uint32_t labels4 = m0 | (m1 << 8) | (m2 << 16) | (m3 << 24);
+    std::memcpy(w, &labels4, 4);
+    if (__builtin_expect(labels4 == run4, 1)) return;
+    const std::uint32_t l0 = kBigEndian ? m3 : m0, l1 = kBigEndian ? m2 : m1;
+    const std::uint32_t l2 = kBigEndian ? m1 : m2, l3 = kBigEndian ? m0 : m3;
+    if (l0 != prev) {
       emit(prev, x0);
       start = x0;
     }
-    if (__builtin_expect(l1 != l0, 0)) {
+    if (l1 != l0) {
       emit(l0, x0 + 1);
       start = x0 + 1;
     }
-    if (__builtin_expect(l2 != l1, 0)) {
+    if (l2 != l1) {
       emit(l1, x0 + 2);
       start = x0 + 2;
     }
-    if (__builtin_expect(l3 != l2, 0)) {
+    if (l3 != l2) {
       emit(l2, x0 + 3);
       start = x0 + 3;
     }
     prev = l3;
+    run4 = l3 * 0x01010101u;
   };
   do {
     const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(p, 4));
@@ -292,7 +292,8 @@ AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, cons
   const bool openr_h = f.width == kW && f.cr == f.y + kW && f.cb == f.y + 2 * kW;
   bool words = false;
   if constexpr (kWordPathFits<Cube>) {
-    words = openr_h && f.row_stride == 6 * kW && reinterpret_cast<std::uintptr_t>(f.y) % 4u == 0;
+    words = openr_h && f.row_stride == 6 * kW && reinterpret_cast<std::uintptr_t>(f.y) % 4u == 0 &&
+            reinterpret_cast<std::uintptr_t>(&img.px[0][0]) % 4u == 0;
   }
   for (std::int32_t row = 0; row < f.height; ++row) {
     const std::size_t off = static_cast<std::size_t>(row) * static_cast<std::size_t>(f.row_stride);
