@@ -23,7 +23,9 @@ inline constexpr int kMaxRegions = 2048;
 // Gaps above this would merge unrelated blobs across the image; it also bounds the search.
 inline constexpr int kMaxMergeGapPx = 8;
 
-struct Region {
+// 32 bytes, aligned to the RM7000's 32-byte cache line: each region is one line (a 28-byte record
+// straddled two for most regions), and a region's address is one shift of its index.
+struct alignas(32) Region {
   std::uint32_t sum_x;   // sum of pixel x over the region
   std::uint32_t sum_y;   // sum of pixel y
   std::uint16_t pixels;  // pixel count (at most 208*160 = 33,280)
@@ -34,8 +36,9 @@ struct Region {
   std::uint16_t density_q8;                 // pixels * 256 / bounding-box area
   std::uint8_t x_min, y_min, x_max, y_max;  // inclusive bounding box
   std::uint8_t label;
-  std::uint8_t reserved;
+  std::uint8_t reserved;  // 0
 };
+static_assert(sizeof(Region) == 32, "one cache line a region");
 
 struct RegionList {
   Region regions[kMaxRegions];
