@@ -216,6 +216,31 @@ TEST(Regions, PoolOverflowIsReportedAndKeptRegionsStayRight) {
   EXPECT_EQ(unassigned, runs->count - 2 * kMaxRegions);  // two runs per square
 }
 
+// The reciprocal division equals `/` on its whole domain (d <= kReciprocalMax, n < 2^23): every
+// n below 4096, remainders 0, 1 and d-1 of ~4,000 quotients spread up to 2^23 (the error term
+// grows with n, so the last 2,000 quotients are all included), and n = 2^23 - 1.
+TEST(Regions, ReciprocalDivisionIsExact) {
+  using region_detail::divide_small;
+  using region_detail::kReciprocalMax;
+  long checked = 0;
+  for (std::uint32_t d = 1; d <= kReciprocalMax; ++d) {
+    for (std::uint32_t n = 0; n < 4096; ++n) ASSERT_EQ(divide_small(n, d), n / d) << n << "/" << d;
+    const std::uint32_t q_max = ((1u << 23) - 1u) / d;
+    const std::uint32_t step = q_max / 2000 + 1;
+    for (std::uint32_t q = 1; q <= q_max; q += (q + 2000 > q_max) ? 1 : step) {
+      const std::uint32_t n = q * d;
+      ASSERT_EQ(divide_small(n - 1, d), q - 1) << n - 1 << "/" << d;
+      ASSERT_EQ(divide_small(n, d), q) << n << "/" << d;
+      if (n + d - 1 < (1u << 23)) {
+        ASSERT_EQ(divide_small(n + d - 1, d), q) << n << "+/" << d;
+      }
+      checked += 3;
+    }
+    ASSERT_EQ(divide_small((1u << 23) - 1u, d), ((1u << 23) - 1u) / d) << d;
+  }
+  EXPECT_GT(checked, 500000);
+}
+
 TEST(Regions, GoldenDigestOnEveryTarget) {
   auto runs = std::make_unique<RunList>();
   auto regions = std::make_unique<RegionList>();

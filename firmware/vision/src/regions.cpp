@@ -140,11 +140,19 @@ RegionStatus form_regions(RunList& list, std::int32_t gap, RegionList& out) {
     Region& r = out.regions[k];
     const std::uint32_t p = r.pixels;
     r.sum_x >>= 1;
-    r.centroid_x_q4 = static_cast<std::uint16_t>((r.sum_x * 16u + p / 2u) / p);
-    r.centroid_y_q4 = static_cast<std::uint16_t>((r.sum_y * 16u + p / 2u) / p);
     const std::uint32_t area = (static_cast<std::uint32_t>(r.x_max - r.x_min) + 1u) *
                                (static_cast<std::uint32_t>(r.y_max - r.y_min) + 1u);
-    r.density_q8 = static_cast<std::uint16_t>((p * 256u + area / 2u) / area);
+    const std::uint32_t nx = r.sum_x * 16u + p / 2u, ny = r.sum_y * 16u + p / 2u;
+    const std::uint32_t nd = p * 256u + area / 2u;
+    if (area <= region_detail::kReciprocalMax) {  // p <= area; nx, ny < 3313 * 64 < 2^23
+      r.centroid_x_q4 = static_cast<std::uint16_t>(region_detail::divide_small(nx, p));
+      r.centroid_y_q4 = static_cast<std::uint16_t>(region_detail::divide_small(ny, p));
+      r.density_q8 = static_cast<std::uint16_t>(region_detail::divide_small(nd, area));
+    } else {
+      r.centroid_x_q4 = static_cast<std::uint16_t>(nx / p);
+      r.centroid_y_q4 = static_cast<std::uint16_t>(ny / p);
+      r.density_q8 = static_cast<std::uint16_t>(nd / area);
+    }
   }
   return RegionStatus::kOk;
 }

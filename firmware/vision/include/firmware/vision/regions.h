@@ -40,6 +40,32 @@ struct alignas(32) Region {
 };
 static_assert(sizeof(Region) == 32, "one cache line a region");
 
+namespace region_detail {
+// Region statistics divide by the pixel count and the box area, three divisions a region, and
+// most regions are 1-9 pixel speckle (ers7-target.md: DIV 36 cycles, MULT 5). Divisors up to
+// kReciprocalMax multiply by m = kReciprocal[d] = ceil(2^31 / d) instead: with n = q*d + r and
+// e = m*d - 2^31 (0 <= e < d), (2n * m) / 2^32 = q + (r + n*e / 2^31) / d, whose floor is q when
+// n*e < 2^31; n < 2^23 and e < 64 give n*e < 2^29 (tested against `/` over that whole range).
+// A region whose box area is at most kReciprocalMax has pixels <= area and every numerator below
+// 2^18, so one test picks the multiplications for all three; larger regions divide. 260 bytes of
+// constant data.
+inline constexpr std::uint32_t kReciprocalMax = 64;
+struct ReciprocalTable {
+  std::uint32_t m[kReciprocalMax + 1];
+};
+constexpr ReciprocalTable make_reciprocals() {
+  ReciprocalTable t{};
+  for (std::uint32_t d = 1; d <= kReciprocalMax; ++d) t.m[d] = ((1u << 31) + d - 1u) / d;
+  return t;
+}
+inline constexpr ReciprocalTable kReciprocal = make_reciprocals();
+
+// n / d rounded down, for 1 <= d <= kReciprocalMax and n < 2^23.
+inline std::uint32_t divide_small(std::uint32_t n, std::uint32_t d) {
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(n << 1) * kReciprocal.m[d]) >> 32);
+}
+}  // namespace region_detail
+
 struct RegionList {
   Region regions[kMaxRegions];
   std::uint16_t count;
