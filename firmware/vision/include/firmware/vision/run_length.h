@@ -295,7 +295,23 @@ AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, cons
     words = openr_h && f.row_stride == 6 * kW && reinterpret_cast<std::uintptr_t>(f.y) % 4u == 0 &&
             reinterpret_cast<std::uintptr_t>(&img.px[0][0]) % 4u == 0;
   }
-  for (std::int32_t row = 0; row < f.height; ++row) {
+  std::int32_t row = 0;
+  if constexpr (kWordPathFits<Cube>) {
+    // Every row but the last (its prefetch would point past the buffer; it may be the tag row) in
+    // a loop of its own, so the byte path's state does not crowd its registers.
+    if (words) {
+      for (; row + 1 < f.height; ++row) {
+        const std::uint8_t* y = f.y + static_cast<std::size_t>(row) * (6u * kW);
+        if (!run_detail::segment_encode_row_words<kW>(y, cube, img.px[row], row, mask, out)) {
+          full = true;  // this row is labelled but not encoded; the rest are labelled only
+          ++row;
+          break;
+        }
+        done = row + 1;
+      }
+    }
+  }
+  for (; row < f.height; ++row) {
     const std::size_t off = static_cast<std::size_t>(row) * static_cast<std::size_t>(f.row_stride);
     const std::uint8_t* y = f.y + off;
     const std::uint8_t* cb = f.cb + off;
@@ -304,20 +320,7 @@ AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, cons
     const bool tag = f.tag_row && row == f.height - 1;
     // The tag row is labelled first and encoded after its tag pixels are cleared.
     const bool encode_now = !full && !tag;
-    bool ok;
-    if constexpr (kWordPathFits<Cube>) {
-      // The frame's last row takes the byte path: its prefetch would point past the buffer.
-      if (words && encode_now && row + 1 < f.height) {
-        ok = run_detail::segment_encode_row_words<kW>(y, cube, o, row, mask, out);
-        if (ok) {
-          done = row + 1;
-        } else {
-          full = true;
-        }
-        continue;
-      }
-    }
-    ok = openr_h ? run_detail::segment_encode_row<kW>(y, cb, cr, f.width, cube, o, row,
+    const bool ok = openr_h ? run_detail::segment_encode_row<kW>(y, cb, cr, f.width, cube, o, row,
                                                                  mask, encode_now, out)
                             : run_detail::segment_encode_row<0>(y, cb, cr, f.width, cube, o, row,
                                                                 mask, encode_now, out);
