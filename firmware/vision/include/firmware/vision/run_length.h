@@ -183,15 +183,16 @@ struct WordIndex {
   }
 };
 
-// One OPEN-R row by the word path, 8 pixels an iteration, runs detected as in segment_encode_row.
-// `y` and `o` are 4-aligned; kW is a multiple of 8. Each iteration issues RM7000 `pref` for the next row's
+// One OPEN-R row by the word path, 16 pixels an iteration, runs detected as in
+// segment_encode_row. `y` and `o` are 4-aligned; kW is a multiple of 16 (208 = 13 x 16). Each
+// iteration (half a 32-byte line of each band) issues RM7000 `pref` for the next row's
 // three bands at the same x (one row, ~2,500 cycles, ahead), addressed from the pointer the band
 // loads use; so the caller never sends the frame's last row here (its next row is past the buffer).
 template <int kW, typename Cube>
 AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, const Cube& cube,
                                                         std::uint8_t* o, std::int32_t row,
                                                         LabelMask mask, RunList& out) {
-  static_assert(kW % 8 == 0, "8 pixels an iteration");
+  static_assert(kW % 16 == 0, "16 pixels an iteration");
   using Ix = WordIndex<Cube>;
   constexpr std::int32_t kStride = 6 * kW;
   const std::uint32_t first = out.count;
@@ -266,8 +267,10 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, c
     const std::int32_t x0 = static_cast<std::int32_t>(a - y);
     quad(a, q, x0);
     quad(a + 4, q + 4, x0 + 4);
-    p += 8;
-    q += 8;
+    quad(a + 8, q + 8, x0 + 8);
+    quad(a + 12, q + 12, x0 + 12);
+    p += 16;
+    q += 16;
   } while (p != end);
   emit(prev, kW);
   if (!ok) {
