@@ -23,7 +23,9 @@ inline constexpr int kMaxRegions = 2048;
 // Gaps above this would merge unrelated blobs across the image; it also bounds the search.
 inline constexpr int kMaxMergeGapPx = 8;
 
-struct Region {
+// 32 bytes, aligned to the RM7000's 32-byte cache line: each region is one line (a 28-byte record
+// straddled two for most regions), and a region's address is one shift of its index.
+struct alignas(32) Region {
   std::uint32_t sum_x;   // sum of pixel x over the region
   std::uint32_t sum_y;   // sum of pixel y
   std::uint16_t pixels;  // pixel count (at most 208*160 = 33,280)
@@ -34,8 +36,35 @@ struct Region {
   std::uint16_t density_q8;                 // pixels * 256 / bounding-box area
   std::uint8_t x_min, y_min, x_max, y_max;  // inclusive bounding box
   std::uint8_t label;
-  std::uint8_t reserved;
+  std::uint8_t reserved;  // 0
 };
+static_assert(sizeof(Region) == 32, "one cache line a region");
+
+namespace region_detail {
+// Region statistics divide by the pixel count and the box area, three divisions a region, and
+// most regions are 1-9 pixel speckle (ers7-target.md: DIV 36 cycles, MULT 5). Divisors up to
+// kReciprocalMax multiply by m = kReciprocal[d] = ceil(2^31 / d) instead: with n = q*d + r and
+// e = m*d - 2^31 (0 <= e < d), (2n * m) / 2^32 = q + (r + n*e / 2^31) / d, whose floor is q when
+// n*e < 2^31; n < 2^23 and e < 64 give n*e < 2^29 (tested against `/` over that whole range).
+// A region whose box area is at most kReciprocalMax has pixels <= area and every numerator below
+// 2^18, so one test picks the multiplications for all three; larger regions divide. 260 bytes of
+// constant data.
+inline constexpr std::uint32_t kReciprocalMax = 64;
+struct ReciprocalTable {
+  std::uint32_t m[kReciprocalMax + 1];
+};
+constexpr ReciprocalTable make_reciprocals() {
+  ReciprocalTable t{};
+  for (std::uint32_t d = 1; d <= kReciprocalMax; ++d) t.m[d] = ((1u << 31) + d - 1u) / d;
+  return t;
+}
+inline constexpr ReciprocalTable kReciprocal = make_reciprocals();
+
+// n / d rounded down, for 1 <= d <= kReciprocalMax and n < 2^23.
+inline std::uint32_t divide_small(std::uint32_t n, std::uint32_t d) {
+  return static_cast<std::uint32_t>((static_cast<std::uint64_t>(n << 1) * kReciprocal.m[d]) >> 32);
+}
+}  // namespace region_detail
 
 struct RegionList {
   Region regions[kMaxRegions];

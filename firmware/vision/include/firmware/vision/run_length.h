@@ -70,8 +70,10 @@ namespace run_detail {
 // all of it (one function to profile; issue 5's stage map names functions).
 #if defined(__GNUC__)
 #define AIBO_VISION_ALWAYS_INLINE inline __attribute__((always_inline))
+#define AIBO_VISION_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define AIBO_VISION_ALWAYS_INLINE inline
+#define AIBO_VISION_LAMBDA_INLINE
 #endif
 
 template <int kOpenRWidth, typename Cube>
@@ -130,6 +132,156 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row(const std::uint8_t* y, const s
   return true;
 }
 
+// The word path: the OPEN-R layout (Y, Cr, Cb bands of one row at +0, +w, +2w, rows 6w apart)
+// with 4-aligned rows and a dense cube whose Cb and Cr cells fit 16 bits. It reads four pixels of
+// each band with one word load and builds the cube indices of two pixels at once in one register
+// (their Cb|Cr fields 16 bits apart), so a pixel costs about 12 instructions instead of 20
+// (docs/budget.md, "Where the time goes"). Byte lane j of a word is pixel j on a little-endian
+// CPU and pixel 3 - j on a big-endian one; both give the same indices (tested on both).
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && \
+    __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+inline constexpr bool kBigEndian = true;
+#else
+inline constexpr bool kBigEndian = false;
+#endif
+
+template <int S>
+constexpr std::uint32_t shift_by(std::uint32_t v) {
+  if constexpr (S >= 0) {
+    return v << S;
+  } else {
+    return v >> (-S);
+  }
+}
+
+template <typename Cube>
+inline constexpr bool kWordPathFits = Cube::kPacking != CubePacking::kTwoLevel &&
+                                      Cube::kCbBits + Cube::kCrBits <= 16;
+
+template <typename Cube>
+struct WordIndex {
+  static constexpr int kY = Cube::kYBits, kCb = Cube::kCbBits, kCr = Cube::kCrBits;
+  static constexpr std::uint32_t cell_mask(int bits) { return (0xffu << (8 - bits)) & 0xffu; }
+  static constexpr std::uint32_t kCrEven = cell_mask(kCr) * 0x00010001u;
+  static constexpr std::uint32_t kCbEven = cell_mask(kCb) * 0x00010001u;
+  static constexpr std::uint32_t kField = (1u << (kCb + kCr)) - 1u;
+  // Cube index of the pixel in byte lane J (bits 8J..8J+7) of the three band words, given the
+  // packed Cb|Cr fields of lanes 0 and 2 (`even`) or 1 and 3 (`odd`).
+  template <int J>
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t lane(std::uint32_t yw, std::uint32_t even,
+                                                      std::uint32_t odd) {
+    const std::uint32_t pair = (J & 1) ? odd : even;
+    const std::uint32_t field = (J & 2) ? pair >> 16 : pair & kField;
+    return shift_by<kCb + kCr - (8 - kY) - 8 * J>(yw & (cell_mask(kY) << (8 * J))) | field;
+  }
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t even(std::uint32_t cbw, std::uint32_t crw) {
+    return shift_by<-(8 - kCr)>(crw & kCrEven) | shift_by<kCb + kCr - 8>(cbw & kCbEven);
+  }
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t odd(std::uint32_t cbw, std::uint32_t crw) {
+    return shift_by<-(16 - kCr)>(crw & (kCrEven << 8)) |
+           shift_by<kCb + kCr - 16>(cbw & (kCbEven << 8));
+  }
+};
+
+// One OPEN-R row by the word path, 16 pixels an iteration, runs detected as in
+// segment_encode_row. `y` and `o` are 4-aligned; kW is a multiple of 16 (208 = 13 x 16). Each
+// iteration (half a 32-byte line of each band) issues RM7000 `pref` for the next row's
+// three bands at the same x (one row, ~2,500 cycles, ahead), addressed from the pointer the band
+// loads use; so the caller never sends the frame's last row here (its next row is past the buffer).
+template <int kW, typename Cube>
+AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, const Cube& cube,
+                                                        std::uint8_t* o, std::int32_t row,
+                                                        LabelMask mask, RunList& out) {
+  static_assert(kW % 16 == 0, "16 pixels an iteration");
+  using Ix = WordIndex<Cube>;
+  constexpr std::int32_t kStride = 6 * kW;
+  const std::uint32_t first = out.count;
+  std::uint32_t n = first;
+  bool ok = true;
+  std::int32_t start = 0;
+  auto emit = [&](std::uint32_t l, std::int32_t end) AIBO_VISION_LAMBDA_INLINE {
+    if (l >= kLabelCount || ((mask >> l) & 1u) == 0) return;
+    if (n >= static_cast<std::uint32_t>(kMaxRuns)) {
+      ok = false;
+      return;
+    }
+    Run& r = out.runs[n++];
+    r.parent = static_cast<std::uint16_t>(n - 1);
+    r.region = kNoRegion;
+    r.x = static_cast<std::uint8_t>(start);
+    r.y = static_cast<std::uint8_t>(row);
+    r.length = static_cast<std::uint8_t>(end - start);
+    r.label = static_cast<std::uint8_t>(l);
+  };
+  const std::uint8_t* p = y;
+  std::uint8_t* q = o;
+  const std::uint8_t* const end = y + kW;
+  // The row's first label, as segment_encode_row starts; `run4` = it in all four bytes: a quad
+  // whose four labels equal the running label is one compare.
+  std::uint32_t prev = label_index(cube.lookup(y[0], y[2 * kW], y[kW]));
+  std::uint32_t run4 = prev * 0x01010101u;
+  // Four pixels from one word of each band: labels stored as one word, label changes end runs.
+  auto quad = [&](const std::uint8_t* b, std::uint8_t* wb, std::int32_t x0)
+                  AIBO_VISION_LAMBDA_INLINE {
+    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(b, 4));
+    std::uint8_t* w = static_cast<std::uint8_t*>(__builtin_assume_aligned(wb, 4));
+    std::uint32_t yw, crw, cbw;
+    std::memcpy(&yw, a, 4);
+    std::memcpy(&crw, a + kW, 4);
+    std::memcpy(&cbw, a + 2 * kW, 4);
+    const std::uint32_t ev = Ix::even(cbw, crw), od = Ix::odd(cbw, crw);
+    // Lane j of the words and of the label word is pixel j (little-endian) or 3 - j (big-endian).
+    const std::uint32_t m0 = label_index(cube.at_index(Ix::template lane<0>(yw, ev, od)));
+    const std::uint32_t m1 = label_index(cube.at_index(Ix::template lane<1>(yw, ev, od)));
+    const std::uint32_t m2 = label_index(cube.at_index(Ix::template lane<2>(yw, ev, od)));
+    const std::uint32_t m3 = label_index(cube.at_index(Ix::template lane<3>(yw, ev, od)));
+    const std::uint32_t labels4 = m0 | (m1 << 8) | (m2 << 16) | (m3 << 24);
+    std::memcpy(w, &labels4, 4);
+    if (__builtin_expect(labels4 == run4, 1)) return;
+    const std::uint32_t l0 = kBigEndian ? m3 : m0, l1 = kBigEndian ? m2 : m1;
+    const std::uint32_t l2 = kBigEndian ? m1 : m2, l3 = kBigEndian ? m0 : m3;
+    if (l0 != prev) {
+      emit(prev, x0);
+      start = x0;
+    }
+    if (l1 != l0) {
+      emit(l0, x0 + 1);
+      start = x0 + 1;
+    }
+    if (l2 != l1) {
+      emit(l1, x0 + 2);
+      start = x0 + 2;
+    }
+    if (l3 != l2) {
+      emit(l2, x0 + 3);
+      start = x0 + 3;
+    }
+    prev = l3;
+    run4 = l3 * 0x01010101u;
+  };
+  do {
+    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(p, 4));
+    __builtin_prefetch(a + kStride, 0, 1);
+    __builtin_prefetch(a + kStride + kW, 0, 1);
+    __builtin_prefetch(a + kStride + 2 * kW, 0, 1);
+    const std::int32_t x0 = static_cast<std::int32_t>(a - y);
+    quad(a, q, x0);
+    quad(a + 4, q + 4, x0 + 4);
+    quad(a + 8, q + 8, x0 + 8);
+    quad(a + 12, q + 12, x0 + 12);
+    p += 16;
+    q += 16;
+  } while (p != end);
+  emit(prev, kW);
+  if (!ok) {
+    out.count = static_cast<std::uint16_t>(first);
+    return false;
+  }
+  out.row_start[row] = static_cast<std::uint16_t>(first);
+  out.count = static_cast<std::uint16_t>(n);
+  return true;
+}
+
 template <typename Cube>
 AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, const Cube& cube,
                                                        LabelMask mask, LabelImage& img,
@@ -141,7 +293,28 @@ AIBO_VISION_ALWAYS_INLINE void segment_and_encode_impl(const YCbCrFrame& f, cons
   bool full = false;
   constexpr std::int32_t kW = hal::openr::kWidth;
   const bool openr_h = f.width == kW && f.cr == f.y + kW && f.cb == f.y + 2 * kW;
-  for (std::int32_t row = 0; row < f.height; ++row) {
+  bool words = false;
+  if constexpr (kWordPathFits<Cube>) {
+    words = openr_h && f.row_stride == 6 * kW && reinterpret_cast<std::uintptr_t>(f.y) % 4u == 0 &&
+            reinterpret_cast<std::uintptr_t>(&img.px[0][0]) % 4u == 0;
+  }
+  std::int32_t row = 0;
+  if constexpr (kWordPathFits<Cube>) {
+    // Every row but the last (its prefetch would point past the buffer; it may be the tag row) in
+    // a loop of its own, so the byte path's state does not crowd its registers.
+    if (words) {
+      for (; row + 1 < f.height; ++row) {
+        const std::uint8_t* y = f.y + static_cast<std::size_t>(row) * (6u * kW);
+        if (!run_detail::segment_encode_row_words<kW>(y, cube, img.px[row], row, mask, out)) {
+          full = true;  // this row is labelled but not encoded; the rest are labelled only
+          ++row;
+          break;
+        }
+        done = row + 1;
+      }
+    }
+  }
+  for (; row < f.height; ++row) {
     const std::size_t off = static_cast<std::size_t>(row) * static_cast<std::size_t>(f.row_stride);
     const std::uint8_t* y = f.y + off;
     const std::uint8_t* cb = f.cb + off;
