@@ -76,6 +76,24 @@ namespace run_detail {
 #define AIBO_VISION_LAMBDA_INLINE
 #endif
 
+// Appends the run [start, end) of label l on `row` when l is one of the mask's labels; false when
+// the pool is full (the run is dropped). Shared by the byte and the word paths of the lookup loop,
+// and only reached at a label change, so it costs nothing per pixel.
+AIBO_VISION_ALWAYS_INLINE bool append_run(RunList& out, std::uint32_t& n, LabelMask mask,
+                                          std::uint32_t l, std::int32_t start, std::int32_t end,
+                                          std::int32_t row) {
+  if (l >= kLabelCount || ((mask >> l) & 1u) == 0) return true;
+  if (n >= static_cast<std::uint32_t>(kMaxRuns)) return false;
+  Run& r = out.runs[n++];
+  r.parent = static_cast<std::uint16_t>(n - 1);
+  r.region = kNoRegion;
+  r.x = static_cast<std::uint8_t>(start);
+  r.y = static_cast<std::uint8_t>(row);
+  r.length = static_cast<std::uint8_t>(end - start);
+  r.label = static_cast<std::uint8_t>(l);
+  return true;
+}
+
 template <int kOpenRWidth, typename Cube>
 AIBO_VISION_ALWAYS_INLINE bool segment_encode_row(const std::uint8_t* y, const std::uint8_t* cb,
                                                   const std::uint8_t* cr, std::int32_t width,
@@ -97,18 +115,7 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row(const std::uint8_t* y, const s
   std::uint32_t n = first;
   bool ok = true;
   auto emit = [&](std::uint8_t l, std::int32_t start, std::int32_t end) {
-    if (l >= kLabelCount || ((mask >> l) & 1u) == 0) return;
-    if (n >= static_cast<std::uint32_t>(kMaxRuns)) {
-      ok = false;
-      return;
-    }
-    Run& r = out.runs[n++];
-    r.parent = static_cast<std::uint16_t>(n - 1);
-    r.region = kNoRegion;
-    r.x = static_cast<std::uint8_t>(start);
-    r.y = static_cast<std::uint8_t>(row);
-    r.length = static_cast<std::uint8_t>(end - start);
-    r.label = l;
+    if (!append_run(out, n, mask, l, start, end, row)) ok = false;
   };
   std::uint8_t prev = label_at(0);
   o[0] = prev;
@@ -200,18 +207,7 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, c
   bool ok = true;
   std::int32_t start = 0;
   auto emit = [&](std::uint32_t l, std::int32_t end) AIBO_VISION_LAMBDA_INLINE {
-    if (l >= kLabelCount || ((mask >> l) & 1u) == 0) return;
-    if (n >= static_cast<std::uint32_t>(kMaxRuns)) {
-      ok = false;
-      return;
-    }
-    Run& r = out.runs[n++];
-    r.parent = static_cast<std::uint16_t>(n - 1);
-    r.region = kNoRegion;
-    r.x = static_cast<std::uint8_t>(start);
-    r.y = static_cast<std::uint8_t>(row);
-    r.length = static_cast<std::uint8_t>(end - start);
-    r.label = static_cast<std::uint8_t>(l);
+    if (!append_run(out, n, mask, l, start, end, row)) ok = false;
   };
   const std::uint8_t* p = y;
   std::uint8_t* q = o;
