@@ -221,8 +221,9 @@ set_tests_properties(budget_vision_gate_rejects_overrun PROPERTIES WILL_FAIL TRU
 # corridor scenarios). One report per sequence in build/ers7/budget/sim-<sequence>/. The world
 # loading, cube training and rendering run first under plain qemu (--record, not measured), the
 # plugin measures the replay of the recording (workload/sim_workload.cpp): ~4x less qemu time.
-# Same gates as the real frames: no frame over 10 ms is a real gate, the 1.5 ms and 3 ms gates
-# are registered as known failures while the pipeline does not meet them.
+# Same gates as the real frames: no frame over 10 ms and the whole pipeline within 3 ms are real
+# gates; segmentation + runs + regions within 1.5 ms is registered as a known failure while the
+# pipeline does not meet it (the first, cold frame of each sequence is the worst).
 set(sim_sequences "lab-standing:lab:standing" "lab-walking:lab:walking"
     "corridor-plain-walking:corridor-plain:walking")
 set(sim_report_cmds "")
@@ -251,7 +252,9 @@ if(TARGET budget_sim_workload)
     add_test(NAME budget_sim_${name}_gate_seg_runs_regions_KNOWN_FAIL
       COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DSUFFIX=-seg-runs-regions
               "-DREPORT_ARGS=${gate_seg_runs_regions}|--min-frames|5" -P ${run_script})
-    add_test(NAME budget_sim_${name}_gate_baseline_KNOWN_FAIL
+    # A real gate since the word-path lookup loop, its credited prefetch and the line scan's
+    # rewrite (2026-12-15): the whole pipeline stays within 3 ms (high) on every simulator frame.
+    add_test(NAME budget_sim_${name}_gate_baseline
       COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DSUFFIX=-baseline
               "-DREPORT_ARGS=${gate_baseline}|--min-frames|5" -P ${run_script})
     add_test(NAME budget_sim_${name}_stage_map_complete
@@ -263,10 +266,11 @@ if(TARGET budget_sim_workload)
                          LABELS "${AIBO_TARGET};budget" DEPENDS test_budget_models)
     set_tests_properties(budget_sim_${name}_gate_frame_cap PROPERTIES
                          FIXTURES_REQUIRED budget_sim_${name}_counts LABELS "${AIBO_TARGET};budget")
-    set_tests_properties(budget_sim_${name}_gate_seg_runs_regions_KNOWN_FAIL
-                         budget_sim_${name}_gate_baseline_KNOWN_FAIL PROPERTIES WILL_FAIL TRUE
-                         FIXTURES_REQUIRED budget_sim_${name}_counts
+    set_tests_properties(budget_sim_${name}_gate_seg_runs_regions_KNOWN_FAIL PROPERTIES
+                         WILL_FAIL TRUE FIXTURES_REQUIRED budget_sim_${name}_counts
                          LABELS "${AIBO_TARGET};budget;budget-known-fail")
+    set_tests_properties(budget_sim_${name}_gate_baseline PROPERTIES
+                         FIXTURES_REQUIRED budget_sim_${name}_counts LABELS "${AIBO_TARGET};budget")
     list(APPEND sim_report_cmds
          COMMAND ${CMAKE_COMMAND} ${sim_run} -P ${run_script}
          COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DALLOW_GATE_FAIL=ON
