@@ -220,6 +220,8 @@ bool train_cube(const std::vector<SimFrame>& frames, v::TrainSpace space, Traine
 
 v::VisionParams params_for(const World& w) {
   v::VisionParams p;
+  // Measurement knob (docs/evaluation.md, Lines): the edges a scan line may accept.
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES")) p.lines.max_edges_per_scan = std::atoi(e);
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
   bool goal_seen = false, robot_seen = false;

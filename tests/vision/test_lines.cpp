@@ -280,6 +280,94 @@ TEST(Lines, AChainAroundACornerIsSplitIntoTwoLines) {
   EXPECT_NEAR(out->intersections[0].y_q4 / 16.0, 110.5, 3);
 }
 
+TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
+  // Two field lines across the view and the border above them: the paper's rule (one edge) sees
+  // only the nearer line, two edges see both, three add the border, and nothing goes past it.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x) {
+    for (int t = 0; t < 4; ++t) img->px[120 + t][x] = label_index(Label::kWhite);
+    for (int t = 0; t < 2; ++t) img->px[80 + t][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  const auto count = [&](LineType type) {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k) n += out->lines[k].type == type;
+    return n;
+  };
+  LineParams p;
+  for (std::int32_t edges = 1; edges <= kMaxEdgesPerScan; ++edges) {
+    p.max_edges_per_scan = edges;
+    LineStatus st;
+    AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, cam, hz, p, *out));
+    ASSERT_EQ(st, LineStatus::kOk);
+    // Three edges on each of the 52 scan lines that meet the image are more than kMaxEdgePoints:
+    // the last scan lines lose theirs, the lines are still found.
+    EXPECT_EQ(out->edges_truncated, edges >= 3) << edges;
+    EXPECT_LE(out->edge_count, out->scan_lines * (edges < 3 ? edges : 3)) << edges;
+    if (edges >= 3) {
+      EXPECT_EQ(out->edge_count, kMaxEdgePoints);
+    }
+    EXPECT_EQ(count(LineType::kFieldLine), edges == 1 ? 1 : 2) << edges;
+    EXPECT_EQ(count(LineType::kBorder), edges >= 3 ? 1 : 0) << edges;
+    // Scan order: the nearer line first, then the one behind it (edge points mid-run).
+    ASSERT_GE(out->line_count, 1);
+    EXPECT_NEAR(out->lines[0].mean_y_q4 / 16.0, 122, 1.0) << edges;
+    if (edges >= 2) {
+      ASSERT_GE(out->line_count, 2);
+      EXPECT_NEAR(out->lines[1].mean_y_q4 / 16.0, 81, 1.0) << edges;
+    }
+    if (edges >= 3) {
+      ASSERT_EQ(out->line_count, 3);
+      EXPECT_NEAR(out->lines[2].mean_y_q4 / 16.0, 51.5, 1.0) << edges;
+    }
+  }
+  // A wall face (no carpet beyond) in front of the second line: the border ends every scan.
+  for (int y = 95; y < 110; ++y)
+    for (int x = 0; x < 208; ++x) img->px[y][x] = label_index(Label::kWhite);
+  for (int y = 52; y < 95; ++y)
+    for (int x = 0; x < 208; ++x) img->px[y][x] = label_index(Label::kUnknown);
+  p.max_edges_per_scan = kMaxEdgesPerScan;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(count(LineType::kFieldLine), 1);
+  EXPECT_EQ(count(LineType::kBorder), 1);
+  for (std::int32_t bad_edges : {0, kMaxEdgesPerScan + 1}) {
+    p.max_edges_per_scan = bad_edges;
+    EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kBadParams) << bad_edges;
+  }
+}
+
+TEST(Lines, EdgePointOverflowIsFlaggedAndDropsTheExtra) {
+  // Thin lines 6 rows apart across the lower image, scan lines 2 px apart and four edges each:
+  // some 100 scan lines x 4 edge points, more than kMaxEdgePoints. The extra are dropped (the last scan
+  // lines' edges), the flag is set and the lines of the kept points are still fitted.
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = blank_image();
+  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+  for (int x = 0; x < 208; ++x)
+    for (int row = 150; row > 110; row -= 6) img->px[row][x] = label_index(Label::kWhite);
+  LineParams p;
+  p.scan_spacing_px = kMinScanSpacingPx;
+  p.max_edges_per_scan = kMaxEdgesPerScan;
+  auto out = std::make_unique<LineResult>();
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, cam, hz, p, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  EXPECT_TRUE(out->edges_truncated);
+  EXPECT_EQ(out->edge_count, kMaxEdgePoints);
+  EXPECT_GE(out->line_count, 4);
+  for (int k = 0; k < out->line_count; ++k) EXPECT_EQ(out->lines[k].type, LineType::kFieldLine);
+  // Two edges a scan line fit at the default spacing.
+  p.scan_spacing_px = LineParams{}.scan_spacing_px;
+  p.max_edges_per_scan = 2;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_FALSE(out->edges_truncated);
+  EXPECT_LE(out->edge_count, kMaxEdgePoints);
+  EXPECT_EQ(out->line_count, 2);
+}
+
 TEST(Lines, EveryScanLineStaysInsideTheImageAtAnyRoll) {
   // Rolls beyond 45 degrees step along x; the analytic clipping must keep every visited pixel
   // inside the image (the address sanitizer build checks), and a line along the horizon is found.

@@ -15,7 +15,8 @@ struct Chain {
   std::int16_t first, last, prev;  // edge indices (prev: the one before last, or -1)
   std::int16_t count;
   LineType type;
-  std::int16_t members[kMaxEdgePoints];
+  // A chain takes at most one edge point of a scan line (the next must lie on a later one).
+  std::int16_t members[kMaxScanLines];
 };
 
 // Chain storage is part of the stack frame of detect_lines: 16 x 280 bytes.
@@ -24,15 +25,107 @@ struct Chains {
   int n;
 };
 
+// The camera ray of a pixel (x, y) as an affine function of the pixel, Q18 (Q14 x 16): the head ray
+// (1, -(u - cx) / fx, -(v - cy) / fy) is affine in the pixel and the rotation is linear, so
+// d = base + x * per_x + y * per_y. Built once a frame with six divisions, it replaces the
+// per-run projections (pixel_to_ground: seven 64-bit divisions each) in the common case of the
+// floor-width test. Usable (ok) when every component stays below 2^22 over the image, the camera
+// height is at most 2^16 dmm (6.5 m), its floor position within 2^24 dmm, and the line width at
+// most kFastLineWidthMm: then every product in fast_line_width below fits 64 bits.
+struct RayPlane {
+  bool ok;
+  std::int32_t base[3], per_x[3], per_y[3];
+  std::int64_t pos_x, pos_y, pos_z;  // dmm
+};
+
+constexpr std::int32_t kRayLimitQ18 = 1 << 22;
+constexpr std::int32_t kFastLineWidthMm = 1 << 12;
+
+RayPlane ray_plane(const CameraFrame& cam, std::int32_t w, std::int32_t h, const LineParams& p) {
+  RayPlane rp{};
+  const CameraModel& m = cam.model;
+  rp.ok = m.fx_q4 >= 256 && m.fy_q4 >= 256 && m.cx_q4 > -(1 << 20) && m.cx_q4 < (1 << 20) &&
+          m.cy_q4 > -(1 << 20) && m.cy_q4 < (1 << 20) && cam.pos_dmm[2] > 0 &&
+          cam.pos_dmm[2] <= (1 << 16) && cam.pos_dmm[0] > -(1 << 24) &&
+          cam.pos_dmm[0] < (1 << 24) && cam.pos_dmm[1] > -(1 << 24) &&
+          cam.pos_dmm[1] < (1 << 24) && p.line_width_mm <= kFastLineWidthMm;
+  if (!rp.ok) return rp;
+  // |R| <= 2^15, |8 - c| < 2^21, focal lengths >= 2^8: the quotients below 2^32 (64-bit).
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t r0 = cam.rot_q14[i][0], r1 = cam.rot_q14[i][1], r2 = cam.rot_q14[i][2];
+    const std::int64_t b = r0 * 16 - div_round(r1 * (8 - m.cx_q4) * 16, m.fx_q4) -
+                           div_round(r2 * (8 - m.cy_q4) * 16, m.fy_q4);
+    const std::int64_t dx = -div_round(r1 * 256, m.fx_q4), dy = -div_round(r2 * 256, m.fy_q4);
+    // Affine: the extremes over the image lie at its corners.
+    for (const std::int64_t v : {b, b + dx * (w - 1), b + dy * (h - 1), b + dx * (w - 1) + dy * (h - 1)})
+      if (v >= kRayLimitQ18 || v <= -kRayLimitQ18) rp.ok = false;
+    if (!rp.ok) return rp;
+    rp.base[i] = static_cast<std::int32_t>(b);
+    rp.per_x[i] = static_cast<std::int32_t>(dx);
+    rp.per_y[i] = static_cast<std::int32_t>(dy);
+  }
+  rp.pos_x = cam.pos_dmm[0];
+  rp.pos_y = cam.pos_dmm[1];
+  rp.pos_z = cam.pos_dmm[2];
+  return rp;
+}
+
+// Components of the ray plane at (x, y): within the corner bounds, so 32-bit.
+inline std::int32_t ray_at(const RayPlane& rp, int i, std::int32_t x, std::int32_t y) {
+  return rp.base[i] + x * rp.per_x[i] + y * rp.per_y[i];
+}
+
+// |(a, b)| <= c for a, b, c >= 0 below 2^62, compared squared after a common shift.
+bool within(std::int64_t a, std::int64_t b, std::int64_t c) {
+  std::int64_t m = a > b ? a : b;
+  if (c > m) m = c;
+  int s = 0;
+  while ((m >> s) >= (static_cast<std::int64_t>(1) << 30)) ++s;
+  a >>= s;
+  b >>= s;
+  c >>= s;
+  return a * a + b * b <= c * c;
+}
+
+// 1: the ends (x0, y0) and (x1, y1) project onto the floor within range and at most twice the
+// line width apart; 0: one of them does not project (above the horizon or out of range); -1: wider
+// (the caller tries the blur allowance). The floor point of ray d is pos + pos_z d / a with
+// a = -d_z > 0, so the two ends are pos_z (d1 a0 - d0 a1) / (a0 a1) apart: compared without a
+// division. Bounds (see RayPlane): d < 2^22, so D < 2^45, pos_z D < 2^61, L a0 a1 < 2^61.
+int fast_line_width(const RayPlane& rp, std::int32_t x0, std::int32_t y0, std::int32_t x1,
+                    std::int32_t y1, const LineParams& p) {
+  const std::int64_t a0 = -static_cast<std::int64_t>(ray_at(rp, 2, x0, y0));
+  const std::int64_t a1 = -static_cast<std::int64_t>(ray_at(rp, 2, x1, y1));
+  if (a0 <= 0 || a1 <= 0) return 0;
+  const std::int64_t dx0 = ray_at(rp, 0, x0, y0), dy0 = ray_at(rp, 1, x0, y0);
+  const std::int64_t dx1 = ray_at(rp, 0, x1, y1), dy1 = ray_at(rp, 1, x1, y1);
+  // Range, as pixel_to_ground: |pos + pos_z d / a| <= lim on each axis, times a (> 0).
+  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
+  const auto in_range = [&](std::int64_t dx, std::int64_t dy, std::int64_t a) {
+    const std::int64_t gx = rp.pos_x * a + rp.pos_z * dx, gy = rp.pos_y * a + rp.pos_z * dy;
+    return gx <= lim * a && gx >= -lim * a && gy <= lim * a && gy >= -lim * a;
+  };
+  if (!in_range(dx0, dy0, a0) || !in_range(dx1, dy1, a1)) return 0;
+  std::int64_t ex = (dx1 * a0 - dx0 * a1) * rp.pos_z, ey = (dy1 * a0 - dy0 * a1) * rp.pos_z;
+  if (ex < 0) ex = -ex;
+  if (ey < 0) ey = -ey;
+  const std::int64_t allowed = 20 * static_cast<std::int64_t>(p.line_width_mm) * a0 * a1;
+  return within(ex, ey, allowed) ? 1 : -1;
+}
+
 // Whether a green-white-green run from pixel (x0, y0) to (x1, y1) is as narrow on the floor as a
 // painted line: both ends project to the floor and lie at most twice the line width apart, plus
 // one pixel's floor footprint at each end (the optics blur widens a line by about a pixel each
 // side). (bx, by) is the pixel below the run, whose distance to (x0, y0) is that footprint. A
 // wall's face does not project onto the floor at its true position: its top lands far behind its
 // base (or above the horizon), so the run reads many line widths wide.
-bool run_has_line_width(const CameraFrame& cam, std::int32_t x0, std::int32_t y0,
-                        std::int32_t x1, std::int32_t y1, std::int32_t bx, std::int32_t by,
-                        const LineParams& p) {
+bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t x0,
+                        std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
+                        std::int32_t by, const LineParams& p) {
+  if (rp.ok) {
+    const int fast = fast_line_width(rp, x0, y0, x1, y1, p);
+    if (fast >= 0) return fast == 1;
+  }
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
   // such a run is no painted line anyway.
   constexpr std::int64_t kLim = static_cast<std::int64_t>(1) << 28;
@@ -139,6 +232,44 @@ __attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int
   std::int32_t fx = io.fx, fy = io.fy, left = io.left;
   std::int32_t green = 0, g_q4 = 0;
   bool found = false;
+  if (sy == 65536 || sy == -65536) {
+    // Rolls up to 45 degrees (every frame but a fallen robot's): one row a step, so the row's
+    // offsets in the labels and the Y band move by a constant and only x is shifted out of Q16.
+    const std::int32_t dir = sy > 0 ? 1 : -1, luma_step = dir * stride;
+    std::int32_t y = fy >> 16, luma_row = y * stride;
+    while (left > stop_left) {
+      const std::int32_t x = fx >> 16;
+      const std::uint8_t l = img.px[y][x];
+      if (l == kGreen) {
+        if (luma == nullptr) {
+          ++green;
+        } else {
+          const std::int32_t y16 = luma[luma_row + x] * 16;
+          if (green >= min_green && brighter(y16, g_q4, contrast_q4, contrast_pct)) {
+            found = true;
+            break;
+          }
+          g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
+          ++green;
+        }
+      } else if ((l == kWhite || l == kUnknown) && green >= min_green) {
+        found = true;
+        break;
+      } else {
+        green = 0;
+      }
+      fx += sx;
+      y += dir;
+      luma_row += luma_step;
+      --left;
+    }
+    fy = y * 65536 + (fy & 0xffff);
+    io.fx = fx;
+    io.fy = fy;
+    io.left = left;
+    *green_y_q4 = g_q4;
+    return found;
+  }
   while (left > stop_left) {
     const std::int32_t x = fx >> 16, y = fy >> 16;
     const std::uint8_t l = img.px[y][x];
@@ -292,9 +423,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   out.intersection_count = 0;
   out.chains_truncated = false;
   out.lines_truncated = false;
+  out.edges_truncated = false;
   if (p.scan_spacing_px < kMinScanSpacingPx || p.scan_spacing_px > kMaxScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
       p.min_border_white_px < 1 || p.min_line_points < 2 || p.max_scan_gap < 1 ||
-      p.min_line_points > kMaxEdgePoints || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
+      p.min_line_points > kMaxScanLines || p.max_edges_per_scan < 1 ||
+      p.max_edges_per_scan > kMaxEdgesPerScan || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.intersection_margin_px < 0 ||
@@ -310,6 +443,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   const std::int32_t stride = yuv != nullptr ? yuv->row_stride : 0;
   // Tag bytes (the first kTagPixels of the last row) are no luminance.
   const std::int32_t tag_end = yuv != nullptr && yuv->tag_row ? hal::openr::kTagPixels : 0;
+  const RayPlane rays = ray_plane(cam, w, h, p);
   const CarpetTest carpet{&img, luma, stride, p.min_green_px, p.min_line_contrast_y * 16,
                           p.min_line_contrast_pct};
   // See the horizon cut below: 2 x (0.5 px + 0.5 px x the horizon's slope), Q4, plus a pixel.
@@ -381,6 +515,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     }
     Walk wk{fx, fy, step_x_q16, step_y_q16, total};
     std::int32_t green_y_q4 = 0;  // the carpet's running luminance along this scan line (Q4)
+    std::int32_t accepted = 0;    // edges this scan line has accepted
     while (seek_run(carpet, wk, stop_left, &green_y_q4)) {
       const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
       // The pixel before the run along the scan line (the run's first pixel at the image edge).
@@ -394,7 +529,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::uint8_t beyond = r.beyond;
       LineType type;
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
-          run_has_line_width(cam, x, y, last_x, last_y, below_x, below_y, p)) {
+          run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p)) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
@@ -412,6 +547,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::int32_t ey = mid ? (y + last_y) * 8 + 8 : y * 16 + 8;
       // Filter: edges of interest lie on the floor, below the horizon.
       if (!hz.valid || height_above_horizon_q4(hz, w, ex, ey) <= 0) {
+        if (out.edge_count >= kMaxEdgePoints) {
+          out.edges_truncated = true;
+          break;
+        }
         EdgePoint& e = out.edges[out.edge_count++];
         e.x_q4 = ex;
         e.y_q4 = ey;
@@ -419,7 +558,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         e.type = type;
         e.reserved = 0;
       }
-      break;  // the first edge ends the scan line (paper III-B)
+      // The paper's rule (III-B, max_edges_per_scan 1): the first edge ends the scan line. With
+      // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
+      // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
+      if (type == LineType::kBorder || ++accepted >= p.max_edges_per_scan) break;
     }
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);
@@ -435,7 +577,8 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     for (int k = 0; k < ch.n; ++k) {
       Chain& c = ch.c[k];
       const EdgePoint& last = out.edges[c.last];
-      if (c.type != e.type || e.scan - last.scan > p.max_scan_gap) continue;
+      // gap >= 1: a scan line's edges belong to different lines.
+      if (c.type != e.type || e.scan == last.scan || e.scan - last.scan > p.max_scan_gap) continue;
       const std::int32_t gap = e.scan - last.scan;
       std::int32_t err;
       if (c.prev >= 0) {
@@ -467,15 +610,24 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       c.prev = c.last;
       c.last = static_cast<std::int16_t>(i);
       c.members[c.count++] = static_cast<std::int16_t>(i);
-    } else if (ch.n < kMaxChains) {
-      Chain& c = ch.c[ch.n++];
+    } else {
+      // A new chain: a free slot, else one that has ended too short to be fitted (no edge point
+      // within max_scan_gap scan lines can extend it any more), else none.
+      int slot = ch.n < kMaxChains ? ch.n++ : -1;
+      for (int k = 0; slot < 0 && k < ch.n; ++k)
+        if (ch.c[k].count < p.min_line_points &&
+            e.scan - out.edges[ch.c[k].last].scan > p.max_scan_gap)
+          slot = k;
+      if (slot < 0) {
+        out.chains_truncated = true;
+        continue;
+      }
+      Chain& c = ch.c[slot];
       c.first = c.last = static_cast<std::int16_t>(i);
       c.prev = -1;
       c.count = 1;
       c.type = e.type;
       c.members[0] = static_cast<std::int16_t>(i);
-    } else {
-      out.chains_truncated = true;
     }
   }
 
@@ -495,7 +647,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const Range r = stack[--depth];
       const int n = r.last - r.first + 1;
       if (n < p.min_line_points) continue;
-      std::int32_t xs[kMaxEdgePoints], ys[kMaxEdgePoints];
+      std::int32_t xs[kMaxScanLines], ys[kMaxScanLines];
       for (int m = 0; m < n; ++m) {
         xs[m] = out.edges[c.members[r.first + m]].x_q4;
         ys[m] = out.edges[c.members[r.first + m]].y_q4;

@@ -3,7 +3,8 @@
 // Scan lines 4 px apart (scan_spacing_px), perpendicular to the horizon so that they stay vertical
 // in the world when the camera rolls, are walked from the bottom of the image upwards: each is
 // clipped to the image analytically and stepped one pixel at a time along its major axis in
-// 32-bit Q16, and the search ends just past the horizon. Each stops at its first accepted edge:
+// 32-bit Q16, and the search ends just past the horizon. Each stops at its first accepted edge
+// (the paper's rule; max_edges_per_scan lets it go on past field lines, never past the border):
 // green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
 // than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
 // cube labels green), then green again is a field line when the run, projected onto the floor, is
@@ -24,7 +25,8 @@
 // kMaxIntersections, kMaxSplitRanges below. Overflow of any of them is flagged in LineResult and
 // drops the extra. Memory: the result below (~2.8 KB) plus ~6 KB of stack (chains, fit buffers).
 // Scaling: every product in the scan and the chaining stays in 32 bits (bounds in the source);
-// fits and intersections use 64-bit sums.
+// the floor-width test compares cross-multiplied rays of a per-frame affine ray table in 64 bits
+// (no division); fits and intersections use 64-bit sums.
 // Units: pixels Q4, directions Q14 unit vectors, angles micro-radians, floor positions mm.
 #ifndef AIBO_FIRMWARE_VISION_LINES_H
 #define AIBO_FIRMWARE_VISION_LINES_H
@@ -42,7 +44,15 @@ inline constexpr int kMinScanSpacingPx = 2;
 // Wider spacing than a quarter of the image width sees no line; the bound keeps the chain
 // tolerances' products in 32 bits.
 inline constexpr int kMaxScanSpacingPx = 52;
-// One edge point per scan line at most.
+// Edges one scan line may accept (max_edges_per_scan): beyond the nearest field line a scan line
+// crosses at most two more painted lines in any view of the field (a T's bar and the line behind
+// it, or both sides of the centre circle), and the border always ends it.
+inline constexpr int kMaxEdgesPerScan = 4;
+// Edge points of one frame: at the default 4 px spacing at most 67 scan lines meet the image, so
+// this holds two edges for every one of them (the field's lines behind the nearest one); the
+// frame result's memory budget (vision_frame.h) keeps it at that. More edges (a smaller spacing,
+// more edges a scan line) than fit are dropped, the last scan lines' first, and edges_truncated
+// is set.
 inline constexpr int kMaxEdgePoints = kMaxScanLines;
 // Open chains at a time: a view holds a handful of lines (the paper's fields: at most about six in
 // view); 16 leaves room for noise chains.
@@ -66,6 +76,11 @@ enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
 struct LineParams {
   std::int32_t scan_spacing_px = 4;
+  // Edges a scan line may accept, 1..kMaxEdgesPerScan. 1 is the paper's rule (III-B): the scan
+  // ends at its first edge. With more, a scan line goes on upwards after a field line (a
+  // green-white-green run with carpet beyond it) to find the lines behind it; the border always
+  // ends the scan.
+  std::int32_t max_edges_per_scan = 1;
   std::int32_t min_green_px = 2;
   // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
   std::int32_t max_line_width_px = 64;
@@ -136,6 +151,7 @@ struct LineResult {
   std::uint8_t intersection_count;
   bool chains_truncated;
   bool lines_truncated;
+  bool edges_truncated;  // more edge points than kMaxEdgePoints: the extra were dropped
 };
 
 // kBadFrame: a label image of no or oversized dimensions, or a Y band that does not match it.
