@@ -220,6 +220,46 @@ TEST(Lines, WideGreenWhiteGreenRunIsTheBorderAndBlurredLinesCount) {
   EXPECT_EQ(detect_lines(*thin, cam, hz, bad, *out), LineStatus::kBadParams);
 }
 
+TEST(Lines, FloorWidthTestAgreesWithTheProjections) {
+  // The detector decides the floor width from a per-frame ray table without divisions; the
+  // reference here projects the run's ends and the pixel below it with pixel_to_ground and
+  // applies the rule (at most 2 x 25 mm + one footprint at each end) in double. Bands 1..12 px,
+  // 41 px long around the image centre (a 0.5 % lateral change of scale), at rows 56..157 with the camera pitched 10 and 30 degrees; cases within 2 mm of the limit
+  // (rounding) are skipped.
+  int checked = 0;
+  for (std::int32_t pitch_urad : {-174533, -523599}) {
+    const CameraFrame cam = camera_frame(CameraPose{pitch_urad, 0, 0, 0, 0}, CameraModel{});
+    const Horizon hz = compute_horizon(cam, 208);
+    auto out = std::make_unique<LineResult>();
+    for (int top = 56; top < 150; top += 7)
+      for (int width = 1; width <= 12; ++width) {
+        const int bottom = top + width - 1;
+        if (bottom > 157) continue;
+        std::int32_t ax, ay, ex, ey, fx, fy;
+        const int xc = 104;
+        if (!pixel_to_ground(cam, xc * 16 + 8, bottom * 16 + 8, 6000, &ax, &ay) ||
+            !pixel_to_ground(cam, xc * 16 + 8, top * 16 + 8, 6000, &ex, &ey) ||
+            !pixel_to_ground(cam, xc * 16 + 8, (bottom + 1) * 16 + 8, 6000, &fx, &fy))
+          continue;
+        const double run = std::hypot(ex - ax, ey - ay), px = std::hypot(fx - ax, fy - ay);
+        const double limit = 50 + 2 * px;
+        if (std::fabs(run - limit) < 2) continue;
+        const bool line = run <= limit;
+        if (!line && width < 4) continue;  // neither a line nor a border
+        auto img = field_image(0);
+        for (int y = top; y <= bottom; ++y)
+          for (int x = xc - 20; x <= xc + 20; ++x) img->px[y][x] = label_index(Label::kWhite);
+        ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+        ASSERT_EQ(out->line_count, 1) << top << " " << width;
+        EXPECT_EQ(out->lines[0].type, line ? LineType::kFieldLine : LineType::kBorder)
+            << pitch_urad << " rows " << top << ".." << bottom << " run " << run << " limit "
+            << limit;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(Lines, AThinLineLabelledGreenIsFoundByItsLuminance) {
   // A far line thinner than a pixel: the cube labels its pixels green, but they are much brighter
   // than the carpet. Only the Y band tells; the labels alone show carpet.

@@ -76,15 +76,42 @@ inline std::int32_t ray_at(const RayPlane& rp, int i, std::int32_t x, std::int32
 }
 
 // |(a, b)| <= c for a, b, c >= 0 below 2^62, compared squared after a common shift.
+// max(a, b) <= |(a, b)| <= a + b and <= 1.5 max(a, b) decide most cases without squares.
 bool within(std::int64_t a, std::int64_t b, std::int64_t c) {
-  std::int64_t m = a > b ? a : b;
-  if (c > m) m = c;
-  int s = 0;
-  while ((m >> s) >= (static_cast<std::int64_t>(1) << 30)) ++s;
-  a >>= s;
-  b >>= s;
-  c >>= s;
+  const std::int64_t m = a > b ? a : b;
+  if (m > c) return false;
+  if (a + b <= c) return true;
+  // Here max(a, b) <= c < 2^62: shift all three (constant shifts: no library call) until c
+  // is below 2^30, then compare squared; the lost low bits are far below a millimetre.
+  while (c >= (static_cast<std::int64_t>(1) << 38)) {
+    a >>= 8;
+    b >>= 8;
+    c >>= 8;
+  }
+  while (c >= (static_cast<std::int64_t>(1) << 30)) {
+    a >>= 1;
+    b >>= 1;
+    c >>= 1;
+  }
   return a * a + b * b <= c * c;
+}
+
+// Floor point of pixel (x, y) in dmm from the ray plane, with one division (pixel_to_ground
+// takes seven): pos + pos_z d / a. false: no floor point within max_range_dmm (as
+// pixel_to_ground). pos_z << 20 < 2^36, a >= 1: t < 2^36; |d| t < 2^58.
+bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_t max_range_dmm,
+                 std::int64_t* gx, std::int64_t* gy) {
+  const std::int64_t a = -static_cast<std::int64_t>(ray_at(rp, 2, x, y));
+  if (a <= 0) return false;
+  const std::int64_t t = (rp.pos_z << 20) / a;
+  const auto scaled = [t](std::int64_t d) {
+    const std::int64_t v = d * t;
+    return v < 0 ? -((-v) >> 20) : v >> 20;
+  };
+  *gx = rp.pos_x + scaled(ray_at(rp, 0, x, y));
+  *gy = rp.pos_y + scaled(ray_at(rp, 1, x, y));
+  return *gx <= max_range_dmm && *gx >= -max_range_dmm && *gy <= max_range_dmm &&
+         *gy >= -max_range_dmm;
 }
 
 // 1: the ends (x0, y0) and (x1, y1) project onto the floor within range and at most twice the
@@ -125,6 +152,23 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
   if (rp.ok) {
     const int fast = fast_line_width(rp, x0, y0, x1, y1, p);
     if (fast >= 0) return fast == 1;
+    // Wider than two line widths: the blur allowance, in dmm from the same rays.
+    const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
+    std::int64_t ax, ay, ex, ey, fx, fy;
+    if (!floor_point(rp, x0, y0, lim, &ax, &ay) || !floor_point(rp, x1, y1, lim, &ex, &ey) ||
+        !floor_point(rp, bx, by, lim, &fx, &fy))
+      return false;
+    // Within the range box (|.| <= lim < 2^35 dmm only for absurd ranges): differences below
+    // 2^36, and beyond 2^29 the squares below could overflow; such a run is no painted line anyway.
+    constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 29;
+    const std::int64_t rx = ex - ax, ry = ey - ay, bxd = fx - ax, byd = fy - ay;
+    if (rx > kLimDmm || rx < -kLimDmm || ry > kLimDmm || ry < -kLimDmm || bxd > kLimDmm ||
+        bxd < -kLimDmm || byd > kLimDmm || byd < -kLimDmm)
+      return false;
+    const std::int64_t px_dmm =
+        static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bxd * bxd + byd * byd)));
+    const std::int64_t allowed_dmm = 20 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_dmm;
+    return rx * rx + ry * ry <= allowed_dmm * allowed_dmm;
   }
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
   // such a run is no painted line anyway.
@@ -232,44 +276,6 @@ __attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int
   std::int32_t fx = io.fx, fy = io.fy, left = io.left;
   std::int32_t green = 0, g_q4 = 0;
   bool found = false;
-  if (sy == 65536 || sy == -65536) {
-    // Rolls up to 45 degrees (every frame but a fallen robot's): one row a step, so the row's
-    // offsets in the labels and the Y band move by a constant and only x is shifted out of Q16.
-    const std::int32_t dir = sy > 0 ? 1 : -1, luma_step = dir * stride;
-    std::int32_t y = fy >> 16, luma_row = y * stride;
-    while (left > stop_left) {
-      const std::int32_t x = fx >> 16;
-      const std::uint8_t l = img.px[y][x];
-      if (l == kGreen) {
-        if (luma == nullptr) {
-          ++green;
-        } else {
-          const std::int32_t y16 = luma[luma_row + x] * 16;
-          if (green >= min_green && brighter(y16, g_q4, contrast_q4, contrast_pct)) {
-            found = true;
-            break;
-          }
-          g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
-          ++green;
-        }
-      } else if ((l == kWhite || l == kUnknown) && green >= min_green) {
-        found = true;
-        break;
-      } else {
-        green = 0;
-      }
-      fx += sx;
-      y += dir;
-      luma_row += luma_step;
-      --left;
-    }
-    fy = y * 65536 + (fy & 0xffff);
-    io.fx = fx;
-    io.fy = fy;
-    io.left = left;
-    *green_y_q4 = g_q4;
-    return found;
-  }
   while (left > stop_left) {
     const std::int32_t x = fx >> 16, y = fy >> 16;
     const std::uint8_t l = img.px[y][x];
