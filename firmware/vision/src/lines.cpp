@@ -2,6 +2,7 @@
 
 #include "firmware/vision/objects.h"
 #include "firmware/vision/vision_math.h"
+#include "fixed_point/elementary.h"
 
 namespace aibo::vision {
 
@@ -154,19 +155,22 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
     if (fast >= 0) return fast == 1;
     // Wider than two line widths: the blur allowance, in dmm from the same rays.
     const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-    std::int64_t ax, ay, ex, ey, fx, fy;
+    std::int64_t ax, ay, ex, ey, bgx, bgy;
     if (!floor_point(rp, x0, y0, lim, &ax, &ay) || !floor_point(rp, x1, y1, lim, &ex, &ey) ||
-        !floor_point(rp, bx, by, lim, &fx, &fy))
+        !floor_point(rp, bx, by, lim, &bgx, &bgy))
       return false;
     // Within the range box (|.| <= lim < 2^35 dmm only for absurd ranges): differences below
     // 2^36, and beyond 2^29 the squares below could overflow; such a run is no painted line anyway.
     constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 29;
-    const std::int64_t rx = ex - ax, ry = ey - ay, bxd = fx - ax, byd = fy - ay;
+    const std::int64_t rx = ex - ax, ry = ey - ay, bxd = bgx - ax, byd = bgy - ay;
     if (rx > kLimDmm || rx < -kLimDmm || ry > kLimDmm || ry < -kLimDmm || bxd > kLimDmm ||
         bxd < -kLimDmm || byd > kLimDmm || byd < -kLimDmm)
       return false;
-    const std::int64_t px_dmm =
-        static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bxd * bxd + byd * byd)));
+    // A pixel's footprint is below 6.5 m (2^32 dmm^2) but at the horizon: the 32-bit root then.
+    const std::uint64_t px2_dmm2 = static_cast<std::uint64_t>(bxd * bxd + byd * byd);
+    const std::int64_t px_dmm = static_cast<std::int64_t>(
+        px2_dmm2 <= 0xffffffffu ? fx::isqrt32(static_cast<std::uint32_t>(px2_dmm2))
+                                : isqrt64(px2_dmm2));
     const std::int64_t allowed_dmm = 20 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_dmm;
     return rx * rx + ry * ry <= allowed_dmm * allowed_dmm;
   }
