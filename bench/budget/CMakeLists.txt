@@ -17,7 +17,7 @@ if(TARGET aibo_budget_sim_sequence)
   set(sim_libs aibo_budget_sim_sequence)
 endif()
 aibo_bench(bench_budget SOURCES bench_budget.cpp bench_vision_stages.cpp ${sim_sources}
-           LIBS aibo_budget_cmvision_ref aibo_budget_frames aibo_budget_vision_setup
+           LIBS aibo_budget_cmvision_ref aibo_budget_frames aibo_budget_vision_setup aibo_vision_host
                 aibo_fw_vision PNG::PNG ${sim_libs})
 target_include_directories(bench_budget PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_budget PRIVATE AIBO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,15 +1,15 @@
 // Frames for the host benchmarks: the five real ERS-7 frames when ../shared is present (PNG with
-// R = Y, G = Cb, B = Cr, read with libpng), else the synthetic lab scenes of the budget tests;
-// the table is 7general.tm or the synthetic one. Shared by bench/budget and bench/peer.
+// R = Y, G = Cb, B = Cr, read by vision_host's read_png_ycbcr), else the synthetic lab scenes of
+// the budget tests; the table is 7general.tm or the synthetic one. Shared by bench/budget and bench/peer.
 #ifndef AIBO_BENCH_BUDGET_FRAMES_H
 #define AIBO_BENCH_BUDGET_FRAMES_H
 
-#include <png.h>
-
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "budget_frames.h"
+#include "vision_host/vision_host.h"
 
 namespace aibo::bench_budget {
 
@@ -20,24 +20,13 @@ struct BenchData {
 };
 
 inline bool read_yuv_png(const std::string& path, aibo::budget_test::PlanarFrame* f) {
-  png_image img{};
-  img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&img, path.c_str())) return false;
-  img.format = PNG_FORMAT_RGB;
-  std::vector<std::uint8_t> rgb(PNG_IMAGE_SIZE(img));
-  if (!png_image_finish_read(&img, nullptr, rgb.data(), 0, nullptr) ||
-      img.width != aibo::budget_test::kWidth || img.height != aibo::budget_test::kHeight) {
+  aibo::vision::host::HostImage img;
+  if (!aibo::vision::host::read_png_ycbcr(path, &img) || img.width != aibo::budget_test::kWidth ||
+      img.height != aibo::budget_test::kHeight)
     return false;
-  }
-  const std::size_t n = aibo::budget_test::kPlaneBytes;
-  f->y.resize(n);
-  f->cb.resize(n);
-  f->cr.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    f->y[i] = rgb[3 * i];
-    f->cb[i] = rgb[3 * i + 1];
-    f->cr[i] = rgb[3 * i + 2];
-  }
+  f->y = std::move(img.y);
+  f->cb = std::move(img.cb);
+  f->cr = std::move(img.cr);
   return true;
 }
 

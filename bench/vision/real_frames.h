@@ -25,19 +25,10 @@ inline const TmapClassMapping k7GeneralMapping[] = {
 inline bool load_real_frames(std::vector<host::HostImage>* out) {
 #if defined(AIBO_VISION_HAVE_PNG)
   for (int i = 1; i <= 5; ++i) {
-    int w = 0, h = 0;
-    std::vector<std::uint8_t> rgb;
-    if (!host::read_png_rgb(real_dir() + "/images/easytrain_test" + std::to_string(i) + ".png", &w,
-                            &h, &rgb))
-      return false;
     host::HostImage img;
-    img.width = w;
-    img.height = h;
-    for (int p = 0; p < w * h; ++p) {
-      img.y.push_back(rgb[static_cast<std::size_t>(3 * p)]);
-      img.cb.push_back(rgb[static_cast<std::size_t>(3 * p + 1)]);
-      img.cr.push_back(rgb[static_cast<std::size_t>(3 * p + 2)]);
-    }
+    if (!host::read_png_ycbcr(real_dir() + "/images/easytrain_test" + std::to_string(i) + ".png",
+                              &img))
+      return false;
     out->push_back(std::move(img));
   }
   return true;

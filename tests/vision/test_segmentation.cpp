@@ -262,20 +262,11 @@ TEST(Segmentation, RealErs7FramesThroughTheImportedTable) {
   Golden g("vision_segmentation_real");
   auto labels = std::make_unique<LabelImage>();
   for (int i = 1; i <= 5; ++i) {
-    int w = 0, h = 0;
-    std::vector<std::uint8_t> rgb;
-    ASSERT_TRUE(host::read_png_rgb(
-        dir + "/tekkotsu_ers7/images/easytrain_test" + std::to_string(i) + ".png", &w, &h, &rgb));
-    ASSERT_EQ(w, 208);
-    ASSERT_EQ(h, 160);
     host::HostImage img;
-    img.width = w;
-    img.height = h;
-    for (int p = 0; p < w * h; ++p) {
-      img.y.push_back(rgb[static_cast<std::size_t>(3 * p)]);
-      img.cb.push_back(rgb[static_cast<std::size_t>(3 * p + 1)]);
-      img.cr.push_back(rgb[static_cast<std::size_t>(3 * p + 2)]);
-    }
+    ASSERT_TRUE(host::read_png_ycbcr(
+        dir + "/tekkotsu_ers7/images/easytrain_test" + std::to_string(i) + ".png", &img));
+    ASSERT_EQ(img.width, 208);
+    ASSERT_EQ(img.height, 160);
     const auto bytes = host::to_openr_frame(img);
     YCbCrFrame f;
     ASSERT_EQ(openr_frame_view(bytes.data(), bytes.size(), 24, 208, 160, &f), FrameStatus::kOk);

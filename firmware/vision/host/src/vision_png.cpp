@@ -30,4 +30,22 @@ bool write_png_rgb(const std::string& path, int w, int h, const std::vector<std:
   return png_image_write_to_file(&img, path.c_str(), 0, rgb.data(), 0, nullptr) != 0;
 }
 
+bool read_png_ycbcr(const std::string& path, HostImage* out) {
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> rgb;
+  if (!read_png_rgb(path, &w, &h, &rgb)) return false;
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  out->width = w;
+  out->height = h;
+  out->y.resize(n);
+  out->cb.resize(n);
+  out->cr.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    out->y[p] = rgb[3 * p];
+    out->cb[p] = rgb[3 * p + 1];
+    out->cr[p] = rgb[3 * p + 2];
+  }
+  return true;
+}
+
 }  // namespace aibo::vision::host

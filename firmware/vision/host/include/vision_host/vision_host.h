@@ -83,6 +83,8 @@ bool read_file(const std::string& path, std::vector<std::uint8_t>* out);
 // 8-bit RGB PNG I/O. Tekkotsu's frames store Y, Cb, Cr in R, G, B.
 bool read_png_rgb(const std::string& path, int* w, int* h, std::vector<std::uint8_t>* rgb);
 bool write_png_rgb(const std::string& path, int w, int h, const std::vector<std::uint8_t>& rgb);
+// A Tekkotsu-style frame PNG (Y, Cb, Cr in R, G, B) as planes; false if it cannot be read.
+bool read_png_ycbcr(const std::string& path, HostImage* out);
 #endif
 
 }  // namespace aibo::vision::host
