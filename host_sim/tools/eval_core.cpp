@@ -222,6 +222,7 @@ v::VisionParams params_for(const World& w) {
   v::VisionParams p;
   // Measurement knob (docs/evaluation.md, Lines): the edges a scan line may accept.
   if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES")) p.lines.max_edges_per_scan = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_WIDTH_FACTOR")) p.lines.line_width_factor = std::atoi(e);
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
   bool goal_seen = false, robot_seen = false;
@@ -609,8 +610,9 @@ std::string describe_box(const World& w, const GroundTruth& t, const Box& b) {
 
 // With AIBO_EVAL_OBJECTS_DEBUG naming a folder: original | segmented | ground-truth labels of a
 // frame with a missed object or a large distance error, as a PNG.
-void write_debug_sheet(const SimFrame& f, const std::vector<std::uint8_t>& seg, int frame_index) {
-  const char* env = std::getenv("AIBO_EVAL_OBJECTS_DEBUG");
+void write_debug_sheet(const SimFrame& f, const std::vector<std::uint8_t>& seg, int frame_index,
+                       const char* env_name = "AIBO_EVAL_OBJECTS_DEBUG") {
+  const char* env = std::getenv(env_name);
   const std::string dir = env != nullptr ? env : "";
   if (dir.empty() || dir == "1") return;
   sim::io::YcbcrImage img;
@@ -754,6 +756,10 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
   std::vector<ReportedJunction> rj;
   reported_lines(res, f.truth, &lines, &rj);
   const LineScore ls = score_lines(pieces, lines, junctions, rj, sim::kImageWidth, sim::kImageHeight);
+  // With AIBO_EVAL_LINES_DEBUG naming a folder: the sheet of every frame with a missed line piece
+  // or a line or intersection false positive (tools/eval_line_overlay.py draws AIBO_EVAL_DEBUG's output on it).
+  if (!ls.missed_pieces.empty() || ls.false_pos > 0 || ls.junctions_false_pos > 0)
+    write_debug_sheet(f, seg, frame_index, "AIBO_EVAL_LINES_DEBUG");
   if (std::getenv("AIBO_EVAL_DEBUG") != nullptr) {  // line matching details, for diagnosis
     std::fprintf(stderr, "frame %d (%s)\n", frame_index, f.walking ? "walking" : "standing");
     for (const TruthLinePiece& p : pieces)
@@ -873,6 +879,12 @@ void score_frame(const Scene& s, const SimFrame& f, const v::VisionWorkspace& ws
     else if (ang > 60.0) cause = kLineSteep;
     else if (samples > 0 && 10 * seg_white < 3 * samples) cause = kLineSegmentation;
     ++c->line_miss[static_cast<std::size_t>(cause)];
+    if (std::getenv("AIBO_EVAL_DEBUG") != nullptr)
+      std::fprintf(stderr, "  miss cause piece %d: %s\n", mi,
+                   cause == kLineBehindNearer ? "behind"
+                   : cause == kLineSteep      ? "steep"
+                   : cause == kLineSegmentation ? "segmentation"
+                                                : "other");
   }
 }
 

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #endif
 
 #include "firmware/vision/lines.h"
+#include "firmware/vision/vision_math.h"
 #include "label_images.h"
 #include "test_support/alloc_guard.h"
 #include "test_support/golden.h"
@@ -17,6 +20,8 @@ namespace aibo::vision {
 using test::Digest;
 using test::Golden;
 namespace {
+
+constexpr double kPiD = 3.14159265358979323846;
 
 struct RefFit {
   double angle, mx, my, rms;
@@ -129,24 +134,62 @@ TEST(Lines, FindsAFieldLineAndTheBorder) {
   EXPECT_NEAR(out->lines[0].mean_y_q4 / 16.0, 51.5, 1.0);
 }
 
+// Paints white every pixel whose floor point lies within half_width_mm of the floor segment
+// (ax, ay)-(bx, by) (mm, ground frame): a painted line as the camera sees it.
+void paint_floor_segment(LabelImage* img, const CameraFrame& cam, double ax, double ay, double bx,
+                         double by, double half_width_mm) {
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 208; ++x) {
+      std::int32_t gx, gy;
+      if (!pixel_to_ground(cam, x * 16 + 8, y * 16 + 8, 6000, &gx, &gy)) continue;
+      const double t = std::clamp(((gx - ax) * dx + (gy - ay) * dy) / len2, 0.0, 1.0);
+      if (std::hypot(gx - (ax + t * dx), gy - (ay + t * dy)) <= half_width_mm)
+        img->px[y][x] = label_index(Label::kWhite);
+    }
+}
+
+// Floor direction of a reported line, radians.
+double ground_angle(const FieldLine& l) {
+  return std::atan2(l.ground_y1_mm - l.ground_y0_mm, l.ground_x1_mm - l.ground_x0_mm);
+}
+
 TEST(Lines, IntersectionOfTwoLines) {
   const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
   const Horizon hz = compute_horizon(cam, 208);
   auto img = blank_image();
   std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
-  // An L: a near-horizontal line across the lower left half and a steep one on the right.
-  for (int x = 0; x < 150; ++x)
-    for (int t = 0; t < 3; ++t) img->px[130 - x / 10 + t][x] = label_index(Label::kWhite);
-  for (int y = 30; y < 118; ++y)
-    for (int t = 0; t < 3; ++t) img->px[y][150 + (118 - y) / 2 + t] = label_index(Label::kWhite);
+  // An L on the floor, its corner 500 mm ahead and both arms coming towards the robot at 45
+  // degrees to the view (a corner of the field seen from inside), 25 mm wide.
+  paint_floor_segment(img.get(), cam, 500, 0, 300, 200, 12.5);
+  paint_floor_segment(img.get(), cam, 500, 0, 300, -200, 12.5);
+  std::int32_t corner_u = 0, corner_v = 0;  // the corner's pixel, by search
+  for (int y = 0, best = 1 << 30; y < 160; ++y)
+    for (int x = 0; x < 208; ++x) {
+      std::int32_t gx, gy;
+      if (!pixel_to_ground(cam, x * 16 + 8, y * 16 + 8, 6000, &gx, &gy)) continue;
+      const int d = (gx - 500) * (gx - 500) + gy * gy;
+      if (d < best) {
+        best = d;
+        corner_u = x;
+        corner_v = y;
+      }
+    }
   auto out = std::make_unique<LineResult>();
   ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
   ASSERT_GE(out->line_count, 2);
-  ASSERT_GE(out->intersection_count, 1);
+  ASSERT_EQ(out->intersection_count, 1);
   const LineIntersection& i = out->intersections[0];
-  EXPECT_NEAR(i.x_q4 / 16.0, 150, 6);
-  EXPECT_NEAR(i.y_q4 / 16.0, 116, 6);
-  EXPECT_GT(i.angle_urad, 900000);
+  EXPECT_NEAR(i.x_q4 / 16.0, corner_u + 0.5, 3);
+  EXPECT_NEAR(i.y_q4 / 16.0, corner_v + 0.5, 3);
+  EXPECT_GT(i.angle_urad, 436332);
+  ASSERT_TRUE(i.on_ground);
+  EXPECT_NEAR(i.ground_x_mm, 500, 15);
+  EXPECT_NEAR(i.ground_y_mm, 0, 15);
+  for (int k = 0; k < 2; ++k) ASSERT_TRUE(out->lines[k].on_ground);
+  EXPECT_NEAR(std::fabs(std::remainder(ground_angle(out->lines[0]) - ground_angle(out->lines[1]),
+                                       kPiD)),
+              kPiD / 2, 0.08);
   Digest d;
   for (int k = 0; k < out->line_count; ++k) {
     const FieldLine& l = out->lines[k];
@@ -249,7 +292,11 @@ TEST(Lines, FloorWidthTestAgreesWithTheProjections) {
         auto img = field_image(0);
         for (int y = top; y <= bottom; ++y)
           for (int x = xc - 20; x <= xc + 20; ++x) img->px[y][x] = label_index(Label::kWhite);
-        ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+        // The 41 px band is a blob across, which the second test (across the run) would judge
+        // by both chords: walks across no longer than 16 px keep this test to the first.
+        LineParams along;
+        along.max_line_width_px = 16;
+        ASSERT_EQ(detect_lines(*img, cam, hz, along, *out), LineStatus::kOk);
         ASSERT_EQ(out->line_count, 1) << top << " " << width;
         EXPECT_EQ(out->lines[0].type, line ? LineType::kFieldLine : LineType::kBorder)
             << pitch_urad << " rows " << top << ".." << bottom << " run " << run << " limit "
@@ -309,7 +356,11 @@ TEST(Lines, AChainAroundACornerIsSplitIntoTwoLines) {
     for (int t = 0; t < 3; ++t) img->px[yc + t][x] = label_index(Label::kWhite);
   }
   auto out = std::make_unique<LineResult>();
-  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  // Drawn in the image, the two lines meet at some 30 degrees on the floor too: the floor-angle
+  // test for intersections (tested below) is off here.
+  LineParams any_angle;
+  any_angle.min_ground_intersection_angle_urad = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, any_angle, *out), LineStatus::kOk);
   ASSERT_EQ(out->line_count, 2);
   EXPECT_LT(angle_diff(std::atan2(out->lines[0].dir_y_q14, out->lines[0].dir_x_q14),
                        std::atan2(-25.0, 104.0)), 0.03);
@@ -435,6 +486,87 @@ TEST(Lines, BadParamsAndNoiseAreHandled) {
   auto cb = make_checkerboard(1, Label::kGreen, Label::kWhite);
   EXPECT_EQ(detect_lines(*cb, cam, hz, LineParams{}, *out), LineStatus::kOk);
   EXPECT_LE(out->edge_count, out->scan_lines);
+}
+
+}  // namespace
+}  // namespace aibo::vision
+
+namespace aibo::vision {
+namespace {
+
+TEST(Lines, ALineCrossedAtAGlancingAngleIsAFieldLineAndAWallIsNot) {
+  // A painted line receding from the robot 12 degrees off the view axis: each vertical scan line
+  // crosses it over 25 / sin(12 deg) = 120 mm of floor, more than two line widths, so the test
+  // along the scan line alone calls it a border; measured across as well, it is 25 mm wide.
+  const CameraFrame cam = camera_frame(CameraPose{-500000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const double ang = 12.0 * kPiD / 180.0;
+  auto img = field_image(0);
+  paint_floor_segment(img.get(), cam, 250, -120, 250 + 1500 * std::cos(ang),
+                      -120 + 1500 * std::sin(ang), 12.5);
+  auto out = std::make_unique<LineResult>();
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, cam, hz, LineParams{}, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  ASSERT_EQ(out->line_count, 1);
+  const FieldLine& l = out->lines[0];
+  EXPECT_EQ(l.type, LineType::kFieldLine);
+  EXPECT_GE(l.points, 6);
+  ASSERT_TRUE(l.on_ground);
+  EXPECT_NEAR(std::remainder(ground_angle(l) - ang, kPiD), 0, 0.05);
+  // The same strip 300 mm wide (a white mat, a wall's base seen from above) is no painted line.
+  auto wide = field_image(0);
+  paint_floor_segment(wide.get(), cam, 250, -120, 250 + 1500 * std::cos(ang),
+                      -120 + 1500 * std::sin(ang), 150);
+  ASSERT_EQ(detect_lines(*wide, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  for (int k = 0; k < out->line_count; ++k) EXPECT_NE(out->lines[k].type, LineType::kFieldLine);
+}
+
+TEST(Lines, IntersectionsNeedARightAngleOnTheFloorAndOneSegmentThroughTheCrossing) {
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto out = std::make_unique<LineResult>();
+  // A narrow V on the floor, its arms meeting at 50 degrees (chords of the centre circle meet at
+  // such angles), though at far more than min_intersection_angle in the image: no intersection,
+  // unless the floor angle test is relaxed.
+  auto acute = blank_image();
+  std::memset(acute->px, label_index(Label::kGreen), sizeof acute->px);
+  const double half = 25.0 * kPiD / 180.0;
+  paint_floor_segment(acute.get(), cam, 600, 0, 600 - 350 * std::cos(half), 350 * std::sin(half),
+                      12.5);
+  paint_floor_segment(acute.get(), cam, 600, 0, 600 - 350 * std::cos(half), -350 * std::sin(half),
+                      12.5);
+  ASSERT_EQ(detect_lines(*acute, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_EQ(out->line_count, 2);
+  EXPECT_EQ(out->intersection_count, 0);
+  LineParams relaxed;
+  relaxed.min_ground_intersection_angle_urad = 0;
+  ASSERT_EQ(detect_lines(*acute, cam, hz, relaxed, *out), LineStatus::kOk);
+  EXPECT_EQ(out->intersection_count, 1);
+  // A right angle whose arms both stop 30 mm short of the corner: their extensions cross more
+  // than intersection_on_px beyond both ends (two pieces of different lines), no intersection;
+  // with intersection_on_px as large as the reach, one.
+  auto gap = blank_image();
+  std::memset(gap->px, label_index(Label::kGreen), sizeof gap->px);
+  paint_floor_segment(gap.get(), cam, 500 - 30 * 0.7071, 30 * 0.7071, 300, 200, 12.5);
+  paint_floor_segment(gap.get(), cam, 500 - 30 * 0.7071, -30 * 0.7071, 300, -200, 12.5);
+  ASSERT_EQ(detect_lines(*gap, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_EQ(out->line_count, 2);
+  EXPECT_EQ(out->intersection_count, 0);
+  LineParams far;
+  far.intersection_on_px = far.intersection_reach_px;
+  ASSERT_EQ(detect_lines(*gap, cam, hz, far, *out), LineStatus::kOk);
+  EXPECT_EQ(out->intersection_count, 1);
+  // The parameters are checked.
+  for (int k = 0; k < 5; ++k) {
+    LineParams bad;
+    if (k == 0) bad.line_width_factor = 0;
+    if (k == 1) bad.line_width_factor = kMaxLineWidthFactor + 1;
+    if (k == 2) bad.min_ground_intersection_angle_urad = -1;
+    if (k == 3) bad.min_ground_intersection_angle_urad = kHalfPiMicroRad + 1;
+    if (k == 4) bad.intersection_on_px = bad.intersection_reach_px + 1;
+    EXPECT_EQ(detect_lines(*gap, cam, hz, bad, *out), LineStatus::kBadParams) << k;
+  }
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ struct Chains {
 // per-run projections (pixel_to_ground: seven 64-bit divisions each) in the common case of the
 // floor-width test. Usable (ok) when every component stays below 2^22 over the image, the camera
 // height is at most 2^16 dmm (6.5 m), its floor position within 2^24 dmm, and the line width at
-// most kFastLineWidthMm: then every product in fast_line_width below fits 64 bits.
+// most 2 x kFastLineWidthMm wide (line_width_mm x line_width_factor): then every product in
+// fast_line_width below fits 64 bits.
 struct RayPlane {
   bool ok;
   std::int32_t base[3], per_x[3], per_y[3];
@@ -49,7 +50,8 @@ RayPlane ray_plane(const CameraFrame& cam, std::int32_t w, std::int32_t h, const
           m.cy_q4 > -(1 << 20) && m.cy_q4 < (1 << 20) && cam.pos_dmm[2] > 0 &&
           cam.pos_dmm[2] <= (1 << 16) && cam.pos_dmm[0] > -(1 << 24) &&
           cam.pos_dmm[0] < (1 << 24) && cam.pos_dmm[1] > -(1 << 24) &&
-          cam.pos_dmm[1] < (1 << 24) && p.line_width_mm <= kFastLineWidthMm;
+          cam.pos_dmm[1] < (1 << 24) &&
+          static_cast<std::int64_t>(p.line_width_mm) * p.line_width_factor <= 2 * kFastLineWidthMm;
   if (!rp.ok) return rp;
   // |R| <= 2^15, |8 - c| < 2^21, focal lengths >= 2^8: the quotients below 2^32 (64-bit).
   for (int i = 0; i < 3; ++i) {
@@ -137,7 +139,8 @@ int fast_line_width(const RayPlane& rp, std::int32_t x0, std::int32_t y0, std::i
   std::int64_t ex = (dx1 * a0 - dx0 * a1) * rp.pos_z, ey = (dy1 * a0 - dy0 * a1) * rp.pos_z;
   if (ex < 0) ex = -ex;
   if (ey < 0) ey = -ey;
-  const std::int64_t allowed = 20 * static_cast<std::int64_t>(p.line_width_mm) * a0 * a1;
+  const std::int64_t allowed =
+      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm * a0 * a1;
   return within(ex, ey, allowed) ? 1 : -1;
 }
 
@@ -171,7 +174,8 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
     const std::int64_t px_dmm = static_cast<std::int64_t>(
         px2_dmm2 <= 0xffffffffu ? fx::isqrt32(static_cast<std::uint32_t>(px2_dmm2))
                                 : isqrt64(px2_dmm2));
-    const std::int64_t allowed_dmm = 20 * static_cast<std::int64_t>(p.line_width_mm) + 2 * px_dmm;
+    const std::int64_t allowed_dmm =
+        10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * px_dmm;
     return rx * rx + ry * ry <= allowed_dmm * allowed_dmm;
   }
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
@@ -185,7 +189,7 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
   const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
   if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim) return false;
   const std::int64_t run2_mm2 = dx * dx + dy * dy;
-  const std::int64_t line2_mm = 2 * static_cast<std::int64_t>(p.line_width_mm);
+  const std::int64_t line2_mm = static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm;
   // Most painted lines pass without the blur allowance: the third projection and the square
   // root are needed only for runs wider than two line widths.
   if (run2_mm2 <= line2_mm * line2_mm) return true;
@@ -200,6 +204,93 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
       static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bdx * bdx + bdy * bdy)));
   const std::int64_t allowed_mm = line2_mm + 2 * px_mm;
   return run2_mm2 <= allowed_mm * allowed_mm;
+}
+
+// The second look at a green-white-green run that is too wide along the scan line for a painted
+// line: a line that runs nearly along the scan direction on the floor (a line receding from the
+// robot, a steep line in the image) is crossed at a glancing angle, so its run projects onto the
+// floor as w / sin(angle), many line widths long, while a wall's face is wide in every direction.
+// The run is measured a second time across, along the horizon through its middle, and the strip
+// width follows from the two chords: both pass through the strip's centre line, so their end
+// points lie on its two edges and, for chord vectors u1 (along the scan) and u2 (across) on the
+// floor, w = |u1 x u2| / |u1 - u2| or |u1 x u2| / |u1 + u2| (which one depends on the side the
+// line leans to, unknown from two chords: the smaller width is taken). Accepted when w is at most
+// line_width_factor line widths plus a pixel's footprint at each end, as the first test; a white
+// blob passes only when it is about that small (a square patch of side 1.4 x that), and chaining
+// then needs min_line_points of them in a straight line.
+inline bool brighter(std::int32_t y_q4, std::int32_t g_q4, std::int32_t contrast_q4,
+                    std::int32_t contrast_pct);
+
+struct Across {
+  std::int32_t step_x, step_y;  // Q16 step along the horizon, one pixel along its major axis
+};
+
+// Walks from the pixel centre (fx, fy) (Q16) along +/- the step over paint (white, unknown, or
+// carpet-labelled and brighter than the carpet), at most max_px pixels; true when it ends on
+// carpet inside the image, with (*ex, *ey) the last paint pixel.
+bool walk_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
+                 std::int32_t tag_end, std::int32_t g_q4, const LineParams& p, std::int32_t fx,
+                 std::int32_t fy, std::int32_t sx, std::int32_t sy, std::int32_t max_px,
+                 std::int32_t* ex, std::int32_t* ey) {
+  const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
+  *ex = fx >> 16;
+  *ey = fy >> 16;
+  for (std::int32_t k = 0; k <= max_px; ++k) {
+    fx += sx;
+    fy += sy;
+    if (fx < 0 || fy < 0 || (fx >> 16) >= img.width || (fy >> 16) >= img.height) return false;
+    const std::int32_t qx = fx >> 16, qy = fy >> 16;
+    const std::uint8_t q = img.px[qy][qx];
+    const bool lit = luma != nullptr && (q != kUnknown || qy != img.height - 1 || qx >= tag_end) &&
+                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4,
+                              p.min_line_contrast_pct);
+    if (q == kGreen && !lit) return true;
+    if (q != kWhite && q != kUnknown && q != kGreen) return false;
+    *ex = qx;
+    *ey = qy;
+  }
+  return false;
+}
+
+bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
+                             std::int32_t stride, std::int32_t tag_end, std::int32_t g_q4,
+                             const RayPlane& rp, const Across& ac, std::int32_t x0,
+                             std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
+                             std::int32_t by, const LineParams& p) {
+  if (!rp.ok) return false;
+  // The run's middle, at a pixel centre (Q16; image coordinates below 2^9).
+  const std::int32_t mx = (x0 + x1) * 32768 + 32768, my = (y0 + y1) * 32768 + 32768;
+  std::int32_t cx, cy, dx, dy;
+  if (!walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y,
+                   p.max_line_width_px, &dx, &dy) ||
+      !walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y,
+                   p.max_line_width_px, &cx, &cy))
+    return false;
+  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
+  std::int64_t ax, ay, ex, ey, gcx, gcy, gdx, gdy, bgx, bgy;
+  if (!floor_point(rp, x0, y0, lim, &ax, &ay) || !floor_point(rp, x1, y1, lim, &ex, &ey) ||
+      !floor_point(rp, cx, cy, lim, &gcx, &gcy) || !floor_point(rp, dx, dy, lim, &gdx, &gdy) ||
+      !floor_point(rp, bx, by, lim, &bgx, &bgy))
+    return false;
+  // Floor points within the range box; beyond 2^20 dmm (100 m, only with an absurd
+  // max_ground_range_mm) the products below could overflow: no painted line is measured there.
+  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 20;
+  const std::int64_t u1x = ex - ax, u1y = ey - ay, u2x = gdx - gcx, u2y = gdy - gcy;
+  const std::int64_t fpx = bgx - ax, fpy = bgy - ay;
+  for (const std::int64_t v : {u1x, u1y, u2x, u2y, fpx, fpy})
+    if (v > kLimDmm || v < -kLimDmm) return false;
+  // |u| < 2^21 dmm: cross < 2^43, squares < 2^43.
+  std::int64_t cross = u1x * u2y - u1y * u2x;
+  if (cross < 0) cross = -cross;
+  const std::int64_t dm2 = (u1x - u2x) * (u1x - u2x) + (u1y - u2y) * (u1y - u2y);
+  const std::int64_t dp2 = (u1x + u2x) * (u1x + u2x) + (u1y + u2y) * (u1y + u2y);
+  const std::int64_t den = isqrt64(static_cast<std::uint64_t>(dm2 > dp2 ? dm2 : dp2));
+  const std::int64_t px_dmm = isqrt64(static_cast<std::uint64_t>(fpx * fpx + fpy * fpy));
+  std::int64_t allowed_dmm =
+      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * px_dmm;
+  // Wider than any chord in the range box: every run passes (the products stay below 2^63).
+  if (allowed_dmm > kLimDmm * 4) allowed_dmm = kLimDmm * 4;
+  return cross <= allowed_dmm * den;
 }
 
 // One scan line being walked: position (Q16) and step, pixels left.
@@ -311,6 +402,29 @@ __attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int
   io.left = left;
   *green_y_q4 = g_q4;
   return found;
+}
+
+// Whether the floor directions of a and b (their ground end points, mm) meet at an angle whose
+// sine squared is at least sin2_q14. The directions are halved until their components are
+// below 2^11 (a line of at least 1 m keeps 10 bits, a shorter one its exact millimetres): then
+// la2, lb2 < 2^23, cross^2 < 2^46, and both sides of the comparison stay below 2^60.
+bool ground_angle_at_least(const FieldLine& a, const FieldLine& b, std::int64_t sin2_q14) {
+  std::int64_t ax = static_cast<std::int64_t>(a.ground_x1_mm) - a.ground_x0_mm;
+  std::int64_t ay = static_cast<std::int64_t>(a.ground_y1_mm) - a.ground_y0_mm;
+  std::int64_t bx = static_cast<std::int64_t>(b.ground_x1_mm) - b.ground_x0_mm;
+  std::int64_t by = static_cast<std::int64_t>(b.ground_y1_mm) - b.ground_y0_mm;
+  const auto shrink = [](std::int64_t* x, std::int64_t* y) {
+    while (*x >= (1 << 11) || *x <= -(1 << 11) || *y >= (1 << 11) || *y <= -(1 << 11)) {
+      *x /= 2;
+      *y /= 2;
+    }
+  };
+  shrink(&ax, &ay);
+  shrink(&bx, &by);
+  const std::int64_t la2 = ax * ax + ay * ay, lb2 = bx * bx + by * by;
+  if (la2 == 0 || lb2 == 0) return false;
+  const std::int64_t cross = ax * by - ay * bx;
+  return cross * cross * kOneQ14 >= sin2_q14 * la2 * lb2;
 }
 
 // Whether (x, y) (Q4) projects onto the segment of l, extended by margin_q4 at both ends. The
@@ -442,7 +556,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
-      p.intersection_reach_px > kMaxIntersectionReachPx)
+      p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
+      p.intersection_on_px > p.intersection_reach_px || p.line_width_factor < 1 ||
+      p.line_width_factor > kMaxLineWidthFactor || p.min_ground_intersection_angle_urad < 0 ||
+      p.min_ground_intersection_angle_urad > kHalfPiMicroRad)
     return LineStatus::kBadParams;
   const std::int32_t w = img.width, h = img.height;
   if (w < 1 || h < 1 || w > kMaxWidth || h > kMaxHeight) return LineStatus::kBadFrame;
@@ -476,6 +593,12 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   const std::int32_t step_y_q16 =
       major_y ? (uy < 0 ? -65536 : 65536)
               : static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(uy) * 65536, aux));
+  // Across the scan line, along the horizon (hx, hy) = (-uy, ux): one pixel along its major axis.
+  const Across across{
+      major_y ? (-uy < 0 ? -65536 : 65536)
+              : static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(-uy) * 65536, aux)),
+      major_y ? static_cast<std::int32_t>(div_round(static_cast<std::int64_t>(ux) * 65536, auy))
+              : (ux < 0 ? -65536 : 65536)};
   const std::int32_t limit_x_q16 = w * 65536 - 1;
   const std::int32_t limit_y_q16 = h * 65536 - 1;
   // Half the diagonal, rounded up, bounds the offsets of scan lines that can meet the image.
@@ -539,7 +662,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::uint8_t beyond = r.beyond;
       LineType type;
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
-          run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p)) {
+          (run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p) ||
+           crossing_has_line_width(img, luma, stride, tag_end, green_y_q4, rays, across, x, y,
+                                   last_x, last_y, below_x, below_y, p))) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
@@ -602,7 +727,20 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         const std::int32_t dx = e.x_q4 - last.x_q4 - px;
         const std::int32_t dy = e.y_q4 - last.y_q4 - py;
         err = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
-        if (err > p.join_tolerance_q4) continue;
+        if (err > p.join_tolerance_q4) {
+          // A steep chain (a line running nearly along the scan lines) steps far along the scan
+          // direction from one scan line to the next, and where its edge point sits along it
+          // (the middle of a long run) varies by pixels: off the prediction but on the line. Such
+          // a point joins when it lies within the tolerance of the chain's direction and its
+          // step is half to one and a half predicted steps. Q4 steps below 2^13: the products
+          // below 2^27, their squares below 2^54.
+          const std::int64_t ax = e.x_q4 - last.x_q4, ay = e.y_q4 - last.y_q4;
+          const std::int64_t cross = ax * py - ay * px;
+          const std::int64_t len2 = static_cast<std::int64_t>(px) * px + static_cast<std::int64_t>(py) * py;
+          const std::int64_t dot = ax * px + ay * py;
+          const std::int64_t tol = p.join_tolerance_q4;
+          if (cross * cross > tol * tol * len2 || 2 * dot < len2 || 2 * dot > 3 * len2) continue;
+        }
       } else {
         // A single point fixes no direction: accept slopes up to 3 (rise per scan spacing).
         const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
@@ -719,8 +857,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
 
   // Intersections of pairs at a large enough angle, inside the image plus a margin.
   const std::int32_t min_sin = sin_q14(p.min_intersection_angle_urad);
+  const std::int64_t ground_sin_q14 = sin_q14(p.min_ground_intersection_angle_urad);
+  const std::int64_t min_ground_sin2_q14 = ground_sin_q14 * ground_sin_q14 / kOneQ14;
   const std::int32_t margin_q4 = p.intersection_margin_px * 16;
   const std::int32_t reach_q4 = p.intersection_reach_px * 16;
+  const std::int32_t on_q4 = p.intersection_on_px * 16;
   for (int a = 0; a < out.line_count; ++a)
     for (int b = a + 1; b < out.line_count; ++b) {
       const FieldLine& la = out.lines[a];
@@ -730,6 +871,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
                                   static_cast<std::int64_t>(la.dir_y_q14) * lb.dir_x_q14) /
                                  kOneQ14;
       if ((cross < 0 ? -cross : cross) < min_sin) continue;
+      // On the floor the field's lines meet at right angles; chords of the centre circle (a
+      // circle's arc is fitted as a chain of straight pieces) meet at the small angle the arc
+      // turns by between them, though in the image perspective can open that angle widely.
+      if (la.on_ground && lb.on_ground && !ground_angle_at_least(la, lb, min_ground_sin2_q14))
+        continue;
       // Solve ma + s da = mb + t db for s: s = ((mb - ma) x db) / (da x db).
       const std::int64_t rx = lb.mean_x_q4 - la.mean_x_q4, ry = lb.mean_y_q4 - la.mean_y_q4;
       const std::int64_t num = rx * lb.dir_y_q14 - ry * lb.dir_x_q14;  // Q4 * Q14
@@ -741,7 +887,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         continue;
       // Position: the crossing lies on both fitted segments or within the margin of their ends; two
       // short pieces extrapolated far beyond their points cross anywhere.
+      // And it lies on (or next to) at least one of them: a T's bar runs through the junction
+      // and an L's two lines both end at it, while two chords of the centre circle from
+      // different parts of the arc cross beyond both their ends.
       if (!near_segment(la, ix, iy, reach_q4) || !near_segment(lb, ix, iy, reach_q4)) continue;
+      if (!near_segment(la, ix, iy, on_q4) && !near_segment(lb, ix, iy, on_q4)) continue;
       LineIntersection& li = out.intersections[out.intersection_count++];
       li.line_a = static_cast<std::uint8_t>(a);
       li.line_b = static_cast<std::uint8_t>(b);

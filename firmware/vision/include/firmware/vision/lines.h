@@ -67,6 +67,8 @@ inline constexpr int kMaxIntersections = kMaxLines * (kMaxLines - 1) / 2;  // ev
 
 // Largest accepted line_width_mm: keeps the squared floor-width comparison inside 64 bits.
 inline constexpr std::int32_t kMaxLineWidthMm = 1 << 24;
+// Largest line_width_factor: keeps the floor-width products inside 64 bits with kMaxLineWidthMm.
+inline constexpr std::int32_t kMaxLineWidthFactor = 8;
 
 // Largest intersection margin / reach: far beyond the image diagonal, and it keeps the reach
 // products (Q4 x Q14) in range.
@@ -85,8 +87,13 @@ struct LineParams {
   // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
   std::int32_t max_line_width_px = 64;
   // Painted line width: a green-white-green run is a field line only when its two ends project
-  // onto the floor at most 2 x line_width_mm + one pixel's footprint at each end apart.
+  // onto the floor at most line_width_factor x line_width_mm + one pixel's footprint at each end
+  // apart.
   std::int32_t line_width_mm = 25;
+  // The run may be at most this many line widths wide on the floor (plus the blur allowance):
+  // 2 lets a line crossed at 30 degrees or more pass along the scan line; a line crossed at a
+  // more glancing angle passes the second test across the run (see lines.cpp).
+  std::int32_t line_width_factor = 2;
   // White pixels a field line's run must hold; the rest may be unknown (blur-mixed) pixels.
   std::int32_t min_line_white_px = 1;
   // Luminance test (only with the frame's Y band): a carpet-labelled or unknown pixel counts as
@@ -105,11 +112,17 @@ struct LineParams {
   // pixel centres stray by at most about a pixel); a chain with one is split or dropped.
   std::int32_t max_point_offset_q4 = 32;              // 2 px
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
+  // Both lines on the floor: the angle between their floor directions (the field's lines meet at
+  // right angles there; the centre circle's chords at the small angle the arc turns by).
+  std::int32_t min_ground_intersection_angle_urad = 1047198;  // 60 degrees
   std::int32_t intersection_margin_px = 16;
   // The crossing must lie on both fitted segments or at most this far beyond their ends: the
   // first-edge scan loses a stem's last scan lines before a T (the bar in front hides them), while
   // chords of the centre circle cross far beyond their ends.
   std::int32_t intersection_reach_px = 24;
+  // ... and on one of the two segments or at most this far beyond its end (the corner point a
+  // chain is split at is dropped, and scan lines lie 4 px apart).
+  std::int32_t intersection_on_px = 8;
   std::int32_t max_ground_range_mm = 6000;
 };
 
