@@ -569,5 +569,38 @@ TEST(Lines, IntersectionsNeedARightAngleOnTheFloorAndOneSegmentThroughTheCrossin
   }
 }
 
+TEST(Lines, ALineRunningOffTheBottomOfTheImageIsMeasuredAcross) {
+  // A near line leaving the image at its bottom edge, steep in the image: most scan lines start
+  // on its paint (no green before it inside the image). Measured across, the cut runs still give
+  // points of its centre line.
+  const CameraFrame cam = camera_frame(CameraPose{-500000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const double ang = 25.0 * kPiD / 180.0;
+  auto img = field_image(0);
+  paint_floor_segment(img.get(), cam, 200, -100, 200 + 700 * std::cos(ang), -100 + 700 * std::sin(ang), 12.5);
+  auto out = std::make_unique<LineResult>();
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, cam, hz, LineParams{}, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  // Scan lines 37.. start on the paint (rows 146-159 of the line): each still gives a point, and
+  // it lies on the painted line's centre line on the floor.
+  int cut = 0;
+  for (int k = 0; k < out->edge_count; ++k) {
+    const EdgePoint& e = out->edges[k];
+    if (e.y_q4 < 146 * 16) continue;
+    ++cut;
+    std::int32_t gx, gy;
+    ASSERT_TRUE(pixel_to_ground(cam, e.x_q4, e.y_q4, 6000, &gx, &gy));
+    const double off = -(gx - 200) * std::sin(ang) + (gy + 100) * std::cos(ang);
+    EXPECT_LT(std::fabs(off), 8.0) << e.scan;
+  }
+  EXPECT_GE(cut, 4);
+  ASSERT_GE(out->line_count, 1);
+  for (int k = 0; k < out->line_count; ++k) {
+    EXPECT_EQ(out->lines[k].type, LineType::kFieldLine);
+    EXPECT_NEAR(std::remainder(ground_angle(out->lines[k]) - ang, kPiD), 0, 0.05);
+  }
+}
+
 }  // namespace
 }  // namespace aibo::vision

@@ -293,6 +293,21 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
   return cross <= allowed_dmm * den;
 }
 
+// A line cut by the image's edge where a scan line starts (a near line running off the bottom of
+// the image, often steep there): the scan line begins on its paint, so the green before it that
+// the rule needs is outside the image, and the run along the scan line is cut. When the labels
+// show paint at the scan line's first pixel, then green beyond within max_line_width_px, the
+// line is measured across instead, along the horizon through the cut run's middle: when that
+// chord ends on green at both sides within max_line_width_px and is at most line_width_factor
+// line widths long on the floor (plus a pixel's footprint at each end), it is a painted line
+// and its middle - a point of the line's centre line whatever the cut - is the edge point
+// (*ex_q4, *ey_q4), and *after is the walk moved to the pixel beyond the run. Labels only: the
+// carpet's luminance level is not known yet at a scan line's first pixel.
+struct Walk;
+bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& ac,
+                       const Walk& start, const LineParams& p, std::int32_t* ex_q4,
+                       std::int32_t* ey_q4, Walk* after);
+
 // One scan line being walked: position (Q16) and step, pixels left.
 struct Walk {
   std::int32_t fx, fy, step_x, step_y, left;
@@ -347,6 +362,50 @@ __attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_
     --wk.left;
   }
   r.at = wk;
+}
+
+bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& ac,
+                       const Walk& start, const LineParams& p, std::int32_t* ex_q4,
+                       std::int32_t* ey_q4, Walk* after) {
+  if (!rp.ok) return false;
+  const std::uint8_t first = img.px[start.fy >> 16][start.fx >> 16];
+  if (first != kWhite && first != kUnknown) return false;
+  ScanRun r;
+  walk_run(img, nullptr, 0, 0, 0, p, start, r);
+  if (r.beyond != kGreen || r.pixels > p.max_line_width_px || r.white < p.min_line_white_px)
+    return false;
+  const std::int32_t x0 = start.fx >> 16, y0 = start.fy >> 16;
+  const std::int32_t mx = (x0 + r.last_x) * 32768 + 32768, my = (y0 + r.last_y) * 32768 + 32768;
+  std::int32_t cx, cy, dx, dy;
+  if (!walk_across(img, nullptr, 0, 0, 0, p, mx, my, ac.step_x, ac.step_y, p.max_line_width_px,
+                   &dx, &dy) ||
+      !walk_across(img, nullptr, 0, 0, 0, p, mx, my, -ac.step_x, -ac.step_y,
+                   p.max_line_width_px, &cx, &cy))
+    return false;
+  // The chord's ends and, for the footprint, the green pixel beyond its far end.
+  const std::int32_t fx = ((dx * 65536 + 32768) + ac.step_x) >> 16;
+  const std::int32_t fy = ((dy * 65536 + 32768) + ac.step_y) >> 16;
+  if (fx < 0 || fy < 0 || fx >= img.width || fy >= img.height) return false;
+  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
+  std::int64_t ax, ay, bx, by, gx, gy;
+  if (!floor_point(rp, cx, cy, lim, &ax, &ay) || !floor_point(rp, dx, dy, lim, &bx, &by) ||
+      !floor_point(rp, fx, fy, lim, &gx, &gy))
+    return false;
+  // Floor points within the range box (below 2^20 dmm for any sane range, else refused): the
+  // squares below stay under 2^43.
+  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 20;
+  const std::int64_t ux = bx - ax, uy = by - ay, px = gx - bx, py = gy - by;
+  for (const std::int64_t v : {ux, uy, px, py})
+    if (v > kLimDmm || v < -kLimDmm) return false;
+  const std::int64_t foot_dmm = isqrt64(static_cast<std::uint64_t>(px * px + py * py));
+  std::int64_t allowed_dmm =
+      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * foot_dmm;
+  if (allowed_dmm > 2 * kLimDmm) allowed_dmm = 2 * kLimDmm;
+  if (ux * ux + uy * uy > allowed_dmm * allowed_dmm) return false;
+  *ex_q4 = (cx + dx) * 8 + 8;
+  *ey_q4 = (cy + dy) * 8 + 8;
+  *after = r.at;
+  return true;
 }
 
 // What the carpet walk needs, gathered so that it runs in registers.
@@ -649,6 +708,30 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     Walk wk{fx, fy, step_x_q16, step_y_q16, total};
     std::int32_t green_y_q4 = 0;  // the carpet's running luminance along this scan line (Q4)
     std::int32_t accepted = 0;    // edges this scan line has accepted
+    // Filter: edges of interest lie on the floor, below the horizon. false: no room left.
+    const auto push_edge = [&](std::int32_t ex, std::int32_t ey, LineType type) {
+      if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) return true;
+      if (out.edge_count >= kMaxEdgePoints) {
+        out.edges_truncated = true;
+        return false;
+      }
+      EdgePoint& e = out.edges[out.edge_count++];
+      e.x_q4 = ex;
+      e.y_q4 = ey;
+      e.scan = static_cast<std::int16_t>(scan);
+      e.type = type;
+      e.reserved = 0;
+      return true;
+    };
+    {
+      std::int32_t cut_x_q4, cut_y_q4;
+      Walk after;
+      if (cut_line_at_start(img, rays, across, wk, p, &cut_x_q4, &cut_y_q4, &after)) {
+        if (!push_edge(cut_x_q4, cut_y_q4, LineType::kFieldLine)) continue;
+        if (++accepted >= p.max_edges_per_scan) continue;
+        wk = after;
+      }
+    }
     while (seek_run(carpet, wk, stop_left, &green_y_q4)) {
       const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
       // The pixel before the run along the scan line (the run's first pixel at the image edge).
@@ -680,19 +763,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const bool mid = type == LineType::kFieldLine;
       const std::int32_t ex = mid ? (x + last_x) * 8 + 8 : x * 16 + 8;
       const std::int32_t ey = mid ? (y + last_y) * 8 + 8 : y * 16 + 8;
-      // Filter: edges of interest lie on the floor, below the horizon.
-      if (!hz.valid || height_above_horizon_q4(hz, w, ex, ey) <= 0) {
-        if (out.edge_count >= kMaxEdgePoints) {
-          out.edges_truncated = true;
-          break;
-        }
-        EdgePoint& e = out.edges[out.edge_count++];
-        e.x_q4 = ex;
-        e.y_q4 = ey;
-        e.scan = static_cast<std::int16_t>(scan);
-        e.type = type;
-        e.reserved = 0;
-      }
+      if (!push_edge(ex, ey, type)) break;
       // The paper's rule (III-B, max_edges_per_scan 1): the first edge ends the scan line. With
       // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
       // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
