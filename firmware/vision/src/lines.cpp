@@ -260,11 +260,16 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
   if (!rp.ok) return false;
   // The run's middle, at a pixel centre (Q16; image coordinates below 2^9).
   const std::int32_t mx = (x0 + x1) * 32768 + 32768, my = (y0 + y1) * 32768 + 32768;
+  // A line crossed at a glancing angle on the floor also lies close to the scan direction in
+  // the image, so its chord across is shorter than its run along: each half is walked at most
+  // the run's length (which keeps the walks along a wall's base short).
+  const std::int32_t run_px = (x1 > x0 ? x1 - x0 : x0 - x1) + (y1 > y0 ? y1 - y0 : y0 - y1) + 1;
+  const std::int32_t reach = 2 * run_px < p.max_line_width_px ? 2 * run_px : p.max_line_width_px;
   std::int32_t cx, cy, dx, dy;
-  if (!walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y,
-                   p.max_line_width_px, &dx, &dy) ||
-      !walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y,
-                   p.max_line_width_px, &cx, &cy))
+  if (!walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y, reach,
+                   &dx, &dy) ||
+      !walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y, reach,
+                   &cx, &cy))
     return false;
   const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
   std::int64_t ax, ay, ex, ey, gcx, gcy, gdx, gdy, bgx, bgy;
@@ -272,25 +277,24 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
       !floor_point(rp, cx, cy, lim, &gcx, &gcy) || !floor_point(rp, dx, dy, lim, &gdx, &gdy) ||
       !floor_point(rp, bx, by, lim, &bgx, &bgy))
     return false;
-  // Floor points within the range box; beyond 2^20 dmm (100 m, only with an absurd
-  // max_ground_range_mm) the products below could overflow: no painted line is measured there.
-  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 20;
+  // Chords or a footprint of 2^15 dmm (3.3 m) or more on the floor belong to no painted line
+  // seen clearly enough to measure: refused, which bounds every product below. |u| < 2^15:
+  // cross < 2^31 and cross^2 < 2^62; den2 < 2^33; allowed < 2^14, so allowed^2 den2 < 2^61.
+  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 15;
   const std::int64_t u1x = ex - ax, u1y = ey - ay, u2x = gdx - gcx, u2y = gdy - gcy;
   const std::int64_t fpx = bgx - ax, fpy = bgy - ay;
   for (const std::int64_t v : {u1x, u1y, u2x, u2y, fpx, fpy})
-    if (v > kLimDmm || v < -kLimDmm) return false;
-  // |u| < 2^21 dmm: cross < 2^43, squares < 2^43.
-  std::int64_t cross = u1x * u2y - u1y * u2x;
-  if (cross < 0) cross = -cross;
+    if (v >= kLimDmm || v <= -kLimDmm) return false;
+  const std::int64_t cross = u1x * u2y - u1y * u2x;
   const std::int64_t dm2 = (u1x - u2x) * (u1x - u2x) + (u1y - u2y) * (u1y - u2y);
   const std::int64_t dp2 = (u1x + u2x) * (u1x + u2x) + (u1y + u2y) * (u1y + u2y);
-  const std::int64_t den = isqrt64(static_cast<std::uint64_t>(dm2 > dp2 ? dm2 : dp2));
-  const std::int64_t px_dmm = isqrt64(static_cast<std::uint64_t>(fpx * fpx + fpy * fpy));
+  // The footprint squared is below 2^31: the 32-bit root.
+  const std::int64_t px_dmm = fx::isqrt32(static_cast<std::uint32_t>(fpx * fpx + fpy * fpy));
   std::int64_t allowed_dmm =
       10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * px_dmm;
-  // Wider than any chord in the range box: every run passes (the products stay below 2^63).
-  if (allowed_dmm > kLimDmm * 4) allowed_dmm = kLimDmm * 4;
-  return cross <= allowed_dmm * den;
+  // Wider than 1.6 m (only with an absurd line width): judged against 1.6 m.
+  if (allowed_dmm >= (1 << 14)) allowed_dmm = (1 << 14) - 1;
+  return cross * cross <= allowed_dmm * allowed_dmm * (dm2 > dp2 ? dm2 : dp2);
 }
 
 // A line cut by the image's edge where a scan line starts (a near line running off the bottom of
@@ -370,10 +374,16 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   if (!rp.ok) return false;
   const std::uint8_t first = img.px[start.fy >> 16][start.fx >> 16];
   if (first != kWhite && first != kUnknown) return false;
+  // At most one pixel more than a line's run may be: a scan line that starts in a wide white
+  // area (a wall, a white floor) costs no more than that.
+  Walk capped = start;
+  if (capped.left > p.max_line_width_px + 1) capped.left = p.max_line_width_px + 1;
   ScanRun r;
-  walk_run(img, nullptr, 0, 0, 0, p, start, r);
+  walk_run(img, nullptr, 0, 0, 0, p, capped, r);
   if (r.beyond != kGreen || r.pixels > p.max_line_width_px || r.white < p.min_line_white_px)
     return false;
+  // The walk beyond the run goes on with the scan line's own count of pixels left.
+  r.at.left = start.left - r.pixels;
   const std::int32_t x0 = start.fx >> 16, y0 = start.fy >> 16;
   const std::int32_t mx = (x0 + r.last_x) * 32768 + 32768, my = (y0 + r.last_y) * 32768 + 32768;
   std::int32_t cx, cy, dx, dy;
