@@ -261,16 +261,16 @@ TEST(Objects, TheHorizonCrossesAGoalAtCameraHeightOverGoalHeight) {
 TEST(Objects, AGoalColouredBandStackedWithPinkIsNoGoal) {
   const int hz = horizon_row();
   const int below = static_cast<int>(20 * camera_height_mm() / 320.0 + 0.5);
-  auto blue = [&](Scene& s) { s.box(90, hz - (20 - below), 109, hz + below - 1, Label::kBlue); };
+  auto blue = [&](Scene& s) { s.box(80, hz - (20 - below), 131, hz + below - 1, Label::kBlue); };
   Scene alone;
   blue(alone);
   const ObjectList al = alone.recognise();
-  ASSERT_NE(find(al, ObjectType::kGoalBlue), nullptr);  // 20 x 20, split right: a goal
-  // With a pink band half as wide on top: widths 10 / 20 and aspect 30 / 20 conform too little
-  // for a beacon (0.58 * 0.82 < 0.5), but pink is only on beacons: no goal either.
+  ASSERT_NE(find(al, ObjectType::kGoalBlue), nullptr);  // 52 x 20, split right: a goal's front
+  // With a pink band half as wide on top: widths 26 / 52 and aspect 30 / 52 conform far too little
+  // for a beacon, but pink is only on beacons: no goal either.
   Scene stacked;
   blue(stacked);
-  stacked.box(95, hz - (20 - below) - 10, 104, hz - (20 - below) - 1, Label::kPink);
+  stacked.box(93, hz - (20 - below) - 10, 118, hz - (20 - below) - 1, Label::kPink);
   const ObjectList sl = stacked.recognise();
   EXPECT_EQ(find(sl, ObjectType::kGoalBlue), nullptr);
   EXPECT_EQ(find(sl, ObjectType::kBeaconPinkOverBlue), nullptr);
@@ -310,12 +310,112 @@ TEST(Objects, AGoalBehindARobotIsAssembledFromItsPieces) {
   EXPECT_NE(find(l, ObjectType::kRobotRed), nullptr);
   // Without the robot the gap is empty floor: two separate pieces, the larger reported alone.
   Scene gap;
-  gap.box(40, hz - 6, 59, hz + 17, Label::kBlue);
-  gap.box(80, hz - 6, 99, hz + 17, Label::kBlue);
+  gap.box(40, hz - 6, 99, hz + 17, Label::kBlue);
+  gap.box(120, hz - 6, 149, hz + 17, Label::kBlue);
   const ObjectList gl = gap.recognise();
   const VisionObject* g2 = find(gl, ObjectType::kGoalBlue);
   ASSERT_NE(g2, nullptr);
-  EXPECT_EQ(g2->x_max - g2->x_min, 19);
+  EXPECT_EQ(g2->x_max - g2->x_min, 59);
+}
+
+TEST(Objects, ACubeOfGoalColourIsNoGoalWhereTheFieldShowsAGoalsFront) {
+  // A 300 mm cube (the corridors' boxes of goal material) 3 m away: 20 x 20 px, crossed by the
+  // horizon where a goal would be. A goal that far away is seen from at most asin(2100 / 3000) =
+  // 44 degrees off its axis, where it looks at least 840 cos + 320 sin = 824 mm wide: 2.6 times
+  // its height, not 1.
+  const int hz = horizon_row();
+  const int below = static_cast<int>(20 * camera_height_mm() / 320.0 + 0.5);
+  auto at = [&](Scene& s, int w) {
+    s.box(80, hz - (20 - below), 80 + w - 1, hz + below - 1, Label::kYellow);
+  };
+  Scene cube;
+  at(cube, 20);
+  EXPECT_EQ(find(cube.recognise(), ObjectType::kGoalYellow), nullptr);
+  Scene front;  // the goal's front, 840 / 320 times as wide as high
+  at(front, 52);
+  EXPECT_NE(find(front.recognise(), ObjectType::kGoalYellow), nullptr);
+  // Without the field's limit on the view (the camera anywhere to the side) the cube is what a
+  // goal seen from the side is.
+  ObjectParams anywhere;
+  anywhere.goal_view_offset_mm = 100000;
+  EXPECT_NE(find(cube.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, anywhere),
+                 ObjectType::kGoalYellow),
+            nullptr);
+  // Near, within 2.1 m, a goal can be seen from the side: a cube there (60 x 60 px, 1 m, head
+  // level) is not told from one.
+  const int hz0 = horizon_row(0);
+  const int below0 = static_cast<int>(60 * camera_height_mm(0) / 320.0 + 0.5);
+  Scene near;
+  near.box(70, hz0 - (60 - below0), 129, hz0 + below0 - 1, Label::kYellow);
+  EXPECT_NE(find(near.recognise(0), ObjectType::kGoalYellow), nullptr);
+}
+
+TEST(Objects, AGoalsWidthIsJudgedAlongTheHorizonUnderARoll) {
+  // A goal's front 37 x 14 px (4.6 m) with the body rolled 15 degrees: its bounding box is about
+  // 39 x 23, as tall for its width as a goal seen 70 degrees off its axis, which cannot be seen
+  // from 2.5 m away; measured along the horizon it is the goal's front.
+  const CameraPose pose{kTilt10Down, 0, 0, 0, 261799};
+  const CameraFrame cam = camera_frame(pose, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const double ux = hz.up_x_q14 / 16384.0, uy = hz.up_y_q14 / 16384.0;
+  ASSERT_LT(uy, -0.9);
+  ASSERT_GT(ux < 0 ? -ux : ux, 0.2);
+  const double below = 14 * (cam.pos_dmm[2] / 10.0) / 320.0;
+  const double hv = (hz.v_at_left_q4 + (hz.v_at_right_q4 - hz.v_at_left_q4) * 0.5) / 16.0;
+  // The centre: on the horizon at u = 104, moved (7 - below) px up.
+  const double cx = 104 + ux * (7 - below), cy = hv + uy * (7 - below);
+  Scene s;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 208; ++x) {
+      const double dx = x - cx, dy = y - cy;
+      const double along = -uy * dx + ux * dy, up = ux * dx + uy * dy;
+      if (along >= -18.5 && along < 18.5 && up >= -7 && up < 7)
+        s.img->px[y][x] = label_index(Label::kBlue);
+    }
+  const ObjectList l = s.recognise_pose(pose);
+  const VisionObject* g = find(l, ObjectType::kGoalBlue);
+  ASSERT_NE(g, nullptr);
+  EXPECT_GT(g->y_max - g->y_min + 1, 20);
+}
+
+TEST(Objects, AnOccluderBesideAGoalHidesItsSide) {
+  // 20 x 24 px of goal with a robot just beside it: the rest of the goal may be behind the robot,
+  // so its width is not judged. Alone, 20 x 24 px is narrower than a goal can look 2.5 m away.
+  const int hz = horizon_row();
+  Scene s;
+  s.box(40, hz - 6, 59, hz + 17, Label::kBlue);
+  s.box(61, hz - 10, 80, hz + 25, Label::kRed);  // a mixed pixel's column between them
+  const ObjectList l = s.recognise();
+  EXPECT_NE(find(l, ObjectType::kGoalBlue), nullptr);
+  EXPECT_NE(find(l, ObjectType::kRobotRed), nullptr);
+  Scene alone;
+  alone.box(40, hz - 6, 59, hz + 17, Label::kBlue);
+  EXPECT_EQ(find(alone.recognise(), ObjectType::kGoalBlue), nullptr);
+}
+
+TEST(Objects, ABallShowsNoRobotColourInsideItsDisc) {
+  // A robot's red that the light made partly orange: an orange disc with red in its middle.
+  Scene patch;
+  patch.disc(100, 120, 6, Label::kOrange);
+  patch.box(99, 119, 100, 120, Label::kRed);
+  EXPECT_EQ(find(patch.recognise(), ObjectType::kBall), nullptr);
+  // A ball in front of a red robot: red all around, and in the corners of the ball's box, but
+  // not inside its disc.
+  Scene front;
+  front.box(80, 100, 130, 150, Label::kRed);
+  front.disc(100, 120, 6, Label::kOrange);
+  const ObjectList fl = front.recognise();
+  EXPECT_NE(find(fl, ObjectType::kBall), nullptr);
+  EXPECT_NE(find(fl, ObjectType::kRobotRed), nullptr);
+  // Another orange region, a real ball, is still found when the patch is rejected.
+  Scene both;
+  both.disc(100, 120, 6, Label::kOrange);
+  both.box(99, 119, 100, 120, Label::kRed);
+  both.disc(40, 130, 5, Label::kOrange);
+  const ObjectList bl = both.recognise();
+  const VisionObject* b = find(bl, ObjectType::kBall);
+  ASSERT_NE(b, nullptr);
+  EXPECT_LT(b->x_max, 60);
 }
 
 TEST(Objects, ARobotStandsOnTheFloorButMayReachAboveTheHorizon) {
@@ -393,8 +493,26 @@ TEST(Objects, DegenerateParametersAndFramesStayDefined) {
   p.goal_height_mm = p.robot_height_mm = p.robot_centre_behind_mm = 0;
   p.min_ball_pixels = p.min_beacon_part_pixels = p.min_goal_pixels = p.min_robot_pixels = 0;
   p.min_probability_q15 = 0;
+  p.goal_width_mm = p.goal_depth_mm = 0;
   const ObjectList l = s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, p);
   EXPECT_LE(l.count, kMaxObjects);
+  // The largest sizes and a negative view offset: the goal-width test's products stay in range.
+  ObjectParams big{};
+  big.goal_height_mm = big.goal_width_mm = big.goal_depth_mm = 0x7fffffff;
+  big.goal_view_offset_mm = -1;
+  EXPECT_LE(s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, big).count, kMaxObjects);
+  big.goal_view_offset_mm = 0x7fffffff;
+  EXPECT_LE(s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, big).count, kMaxObjects);
+  // A horizon that is no unit vector is not measured along.
+  {
+    const CameraFrame cam = camera_frame(CameraPose{kTilt10Down, 0, 0, 0, 0}, CameraModel{});
+    Horizon hz = compute_horizon(cam, 208);
+    hz.up_x_q14 = -0x7fffffff - 1;
+    hz.up_y_q14 = -0x7fffffff - 1;
+    ObjectList o{};
+    recognise_objects(*s.regions, 208, 160, cam, hz, ObjectParams{}, o, s.img.get());
+    EXPECT_LE(o.count, kMaxObjects);
+  }
   // Looking straight down (no horizon) and a frame size the label image does not have.
   const ObjectList d = s.recognise_pose(CameraPose{-1570796, 0, 0, 0, 0});
   EXPECT_LE(d.count, kMaxObjects);

@@ -239,6 +239,75 @@ bool on_white_pole(const LabelImage& labels, const Box& b, std::int32_t width,
   return seen == 3 && white >= 2;
 }
 
+// The narrowest a goal can look, mm across its line of sight, from a camera distance_mm away on
+// the field: seen from its axis it shows its width; from sin t = offset / distance to the side
+// its width foreshortened plus its depth, width cos t + depth sin t, which is concave in t, so no
+// view in between is narrower than the two ends; within offset_mm of it, any angle up to the side
+// view's bare depth.
+std::int64_t narrowest_goal_view_mm(const ObjectParams& p, std::int64_t distance_mm) {
+  const std::int64_t width = p.goal_width_mm, depth = p.goal_depth_mm;
+  const std::int64_t offset = p.goal_view_offset_mm > 0 ? p.goal_view_offset_mm : 0;
+  if (distance_mm <= offset) return std::min(width, depth);
+  const std::int64_t sin_q14 = offset * kOneQ14 / distance_mm;  // < kOneQ14
+  const std::int64_t cos_q14 =
+      isqrt64(static_cast<std::uint64_t>(static_cast<std::int64_t>(kOneQ14) * kOneQ14 - sin_q14 * sin_q14));
+  return std::min(width, (width * cos_q14 + depth * sin_q14) >> 14);
+}
+
+// A box of goal colour with all four edges seen that is narrower than a goal can look from the
+// field: its width in units of its height (known, goal_height_mm) against the narrowest view at the
+// nearest distance its height allows. The box is the rolled object's bounding box: with the roll
+// from the horizon (cos c, sin s) the object's own extents are w = (W c - H s) / (c^2 - s^2) and
+// h = (H c - W s) / (c^2 - s^2), and each of the box's edges may be a pixel off (blur, mixed
+// pixels: two per extent here, where a wrong "no" loses a goal). Not judged for a roll beyond 30
+// degrees (c^2 - s^2 < 1/2 amplifies the pixel errors more than twice) or an unusable size.
+bool narrower_than_any_goal_view(const CameraFrame& cam, const Horizon& hz, const Box& b,
+                                 const ObjectParams& p) {
+  if (!hz.valid || p.goal_height_mm <= 0 || p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 ||
+      cam.model.fy_q4 <= 0)
+    return false;
+  const std::int64_t c = -static_cast<std::int64_t>(hz.up_y_q14);
+  const std::int64_t s = hz.up_x_q14 < 0 ? -static_cast<std::int64_t>(hz.up_x_q14) : hz.up_x_q14;
+  // A unit vector (compute_horizon's); anything else is not a horizon to measure along.
+  if (c <= 0 || c > 2 * kOneQ14 || s > 2 * kOneQ14) return false;
+  const std::int64_t det_q28 = c * c - s * s;
+  if (det_q28 * 2 < static_cast<std::int64_t>(kOneQ14) * kOneQ14) return false;
+  const std::int64_t t = 2 * kExtentTolerancePx;
+  const std::int64_t bw = b.w(), bh = b.h();
+  const auto pos = [](std::int64_t v) { return v > 0 ? v : 0; };
+  // Extents times (c^2 - s^2), Q14 px: the widest width, the lowest and the highest height.
+  const std::int64_t w_hi = (bw + t) * c - pos(bh - t) * s;
+  const std::int64_t h_lo = (bh - t) * c - (bw + t) * s;
+  const std::int64_t h_hi = (bh + t) * c - pos(bw - t) * s;
+  if (h_lo <= 0 || h_hi <= 0) return false;
+  if (w_hi <= 0) return true;
+  // Nearest distance: the depth f * height / h at the highest h (Q4 px; depth along the optical
+  // axis is no more than the distance).
+  const std::int64_t h_hi_q4 = div_round(h_hi * 16 * kOneQ14, det_q28);
+  if (h_hi_q4 <= 0) return false;
+  const std::int64_t d_lo_mm = static_cast<std::int64_t>(cam.model.fy_q4) * p.goal_height_mm / h_hi_q4;
+  // Widest width in mm = w_hi * height / h_lo, against the narrowest view.
+  return w_hi * p.goal_height_mm < narrowest_goal_view_mm(p, d_lo_mm) * h_lo;
+}
+
+// A ball is one colour: the square inscribed in its disc (its box's middle, rounded inwards to at
+// least a pixel from the edges) shows none of a robot's colours. Orange among red there is a
+// robot's red that the light made partly orange, split between the two labels. A box cut by the
+// border is a part of the disc whose middle need not lie on the ball: not judged.
+bool robot_colour_in_core(const LabelImage& labels, const Box& b, std::int32_t width,
+                          std::int32_t height) {
+  if (labels.width != width || labels.height != height || width > kMaxWidth ||
+      height > kMaxHeight || b.x0 < 0 || b.y0 < 0 || b.x1 >= width || b.y1 >= height)
+    return false;
+  const std::int32_t mx = (3 * b.w() + 19) / 20, my = (3 * b.h() + 19) / 20;  // ceil(0.15 d)
+  for (std::int32_t y = b.y0 + my; y <= b.y1 - my; ++y)
+    for (std::int32_t x = b.x0 + mx; x <= b.x1 - mx; ++x) {
+      const std::uint8_t l = labels.px[y][x];
+      if (l == label_index(Label::kRed) || l == label_index(Label::kDarkBlue)) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 std::uint16_t conformity_q15(std::uint32_t observed, std::uint32_t expected) {
@@ -286,6 +355,9 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       if (!cut_by_border(b, width, height).any())
         prob = mul_p(prob, ratio_conf(b.h(), b.w(), tol, p.ball_aspect_q8, p.ball_aspect_q8));
       if (prob < p.min_probability_q15 || (have && prob <= best.probability_q15)) continue;
+      if (labels != nullptr && !cut_by_border(b, width, height).any() &&
+          robot_colour_in_core(*labels, b, width, height))
+        continue;
       best = from_box(ObjectType::kBall, static_cast<std::uint16_t>(prob), orange.idx[k], kNoRegion,
                       b, r.centroid_x_q4, r.centroid_y_q4);
       have = true;
@@ -479,10 +551,19 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
         open.top = open.top || bo.y0 <= b.y0;
         open.bottom = open.bottom || bo.y1 >= b.y1;
       });
+      // An occluder just beside a side edge on the goal's rows hides what lies beyond it: the
+      // goal's region ends where the occluder's begins, up to a mixed pixel on either side.
+      for_each_occluder([&](const Region& o) {
+        const Box bo = box_of(o);
+        if (!overlap_y(bo, b)) return;
+        open.left = open.left || (bo.x0 < b.x0 && bo.x1 >= b.x0 - 1 - 2 * kExtentTolerancePx);
+        open.right = open.right || (bo.x1 > b.x1 && bo.x0 <= b.x1 + 1 + 2 * kExtentTolerancePx);
+      });
       const std::uint32_t cx = static_cast<std::uint32_t>(sum_cx / pixels);
       if (!open.bottom && above(static_cast<std::int32_t>(cx), b.y1 * 16) > p.horizon_margin_q4)
         continue;
       if (!open.bottom && labels != nullptr && on_white_pole(*labels, b, width, height)) continue;
+      if (!open.any() && narrower_than_any_goal_view(cam, hz, b, p)) continue;
       const std::uint32_t area = static_cast<std::uint32_t>(b.w() * b.h());
       std::uint32_t prob = density_conf(std::min(pixels + hidden, area), b, p.goal_density_q8);
       if (!open.any())

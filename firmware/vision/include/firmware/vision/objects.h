@@ -18,8 +18,13 @@
 // Pink exists only on beacons: a yellow or blue region stacked with pink is a beacon band, never
 // a goal, even when the beacon as a whole conforms too little to be reported; nor is one standing
 // on white (a beacon's pole) half and one band height below its bottom edge.
+// A goal is seen from the field in front of it, so from beyond goal_view_offset_mm it shows its
+// front: a box of goal colour, all edges seen, narrower in units of its known height than the
+// narrowest view of the goal from its distance is something else of that colour (a 300 mm cube).
+// A ball is one colour: robot colours inside its disc make it a robot's patch.
 // Occlusion: a goal seen behind a robot or the ball is assembled from its pieces on either side
-// of the occluder, and the occluder's share of the box counts towards the goal's density.
+// of the occluder, and the occluder's share of the box counts towards the goal's density; an
+// occluder overlapping or just beside an edge hides it.
 // Distance and bearing: from the known object size along the pixel ray, or from where the pixel
 // ray of a point of known height (the floor under an object, the ball's centre, a goal's or a
 // robot's top) meets that height (camera_geometry.h); a robot's centre lies
@@ -66,6 +71,13 @@ struct ObjectParams {
   std::int32_t beacon_height_mm = 200;  // both colour bands
   std::int32_t beacon_diameter_mm = 100;
   std::int32_t goal_height_mm = 320;    // 300 mm walls under a 20 mm roof (the lab's goals)
+  // The lab's goals outside: 800 mm mouth between 20 mm side walls, 300 mm deep behind a 20 mm
+  // back wall (host_sim world.cpp add_goal).
+  std::int32_t goal_width_mm = 840;
+  std::int32_t goal_depth_mm = 320;
+  // How far to the side of a goal's axis the camera can be: half the carpet's width (the lab's
+  // floor is 4,200 mm wide). From farther away than this a goal shows its front.
+  std::int32_t goal_view_offset_mm = 2100;
   std::int32_t robot_height_mm = 280;   // ERS-7 standing, head up (278 mm, Sony's figure)
   // The floor point under a robot's lowest pixel is its nearest foot: 75..135 mm before its centre
   // for an ERS-7-sized robot (legs 95 mm before and behind, 55 mm beside the centre) seen from any
