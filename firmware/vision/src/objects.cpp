@@ -281,8 +281,11 @@ bool narrower_than_any_goal_view(const CameraFrame& cam, const Horizon& hz, cons
   const std::int64_t h_hi = (bh + t) * c - pos(bw - t) * s;
   if (h_lo <= 0 || h_hi <= 0) return false;
   if (w_hi <= 0) return true;
-  // Nearest distance: the depth f * height / h at the highest h (Q4 px; depth along the optical
-  // axis is no more than the distance).
+  // Nearest distance: f * height / h at the highest h (Q4 px). An object a angle off the optical
+  // axis looks 1 / cos^2 a taller and 1 / cos a wider than f / distance: this is at most its
+  // distance, and its width in units of its height at most cos a too small: 6 % at 20 degrees,
+  // less than the two pixels' slack of a goal up to 33 px high (farther than 1.9 m; nearer, the
+  // narrowest view is the side's anyway).
   const std::int64_t h_hi_q4 = div_round(h_hi * 16 * kOneQ14, det_q28);
   if (h_hi_q4 <= 0) return false;
   const std::int64_t d_lo_mm = static_cast<std::int64_t>(cam.model.fy_q4) * p.goal_height_mm / h_hi_q4;
