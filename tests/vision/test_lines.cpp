@@ -439,3 +439,143 @@ TEST(Lines, BadParamsAndNoiseAreHandled) {
 
 }  // namespace
 }  // namespace aibo::vision
+
+namespace aibo::vision {
+namespace {
+
+// A synthetic field view for the scan's golden: noisy carpet, painted lines at many angles (white
+// with blur-mixed unknown pixels at their sides), far lines thinner than a pixel (carpet-labelled,
+// Y brighter than the carpet), faint carpet streaks (brighter by less than the contrast), blobs of
+// other colours, a wall at the top, speckle, and the tag row (unknown labels over random tag
+// bytes). Y sits in 1248-byte rows as in the ERS-7 band layout, the other bands random. Integer
+// geometry only, so that the scene is the same on every target.
+struct ScanScene {
+  std::unique_ptr<LabelImage> img;
+  std::vector<std::uint8_t> bands;
+  YCbCrFrame yuv;
+};
+
+ScanScene scan_scene(std::uint32_t seed) {
+  constexpr int kW = 208, kH = 160, kStride = 6 * kW;
+  host::Rng rng(seed);
+  ScanScene s;
+  s.img = blank_image();
+  s.bands.resize(static_cast<std::size_t>(kH) * kStride);
+  for (auto& b : s.bands) b = static_cast<std::uint8_t>(rng.next() >> 24);
+  const auto set = [&](int x, int y, Label l, int luma) {
+    s.img->px[y][x] = label_index(l);
+    s.bands[static_cast<std::size_t>(y) * kStride + x] =
+        static_cast<std::uint8_t>(std::min(255, std::max(0, luma)));
+  };
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) set(x, y, Label::kGreen, 48 + (x + y) / 40 + rng.uniform(-5, 5));
+  // Bands: integer normals (nx, ny) (|n| about 16), |n . p - c| < half width x 16.
+  const auto band = [&](int kind) {
+    // One draw a statement: the order of evaluation within an expression is unspecified.
+    const int nx = rng.uniform(-16, 16);
+    const int ny_abs = rng.uniform(8, 16);
+    const int ny = rng.uniform(0, 1) ? ny_abs : -ny_abs;
+    const int px = rng.uniform(0, kW - 1);
+    const int c = nx * px + ny * rng.uniform(20, kH - 1);
+    const int half = kind == 0 ? rng.uniform(8, 48) : 8;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const int d = nx * x + ny * y - c;
+        if (d <= -half - 16 || d >= half + 16) continue;
+        const bool core = d > -half && d < half;
+        if (kind == 0) {  // painted line, its edges blur-mixed
+          if (core) set(x, y, Label::kWhite, 140 + rng.uniform(0, 20));
+          else if (rng.uniform(0, 1)) set(x, y, Label::kUnknown, 90 + rng.uniform(0, 20));
+        } else if (core) {  // far line (1) or faint streak (2), labelled carpet
+          s.bands[static_cast<std::size_t>(y) * kStride + x] =
+              static_cast<std::uint8_t>(kind == 1 ? 75 + rng.uniform(0, 35) : 60 + rng.uniform(0, 8));
+        }
+      }
+  };
+  for (int k = 0; k < 10; ++k) band(0);
+  for (int k = 0; k < 8; ++k) band(1);
+  for (int k = 0; k < 6; ++k) band(2);
+  const Label others[] = {Label::kOrange, Label::kPink, Label::kYellow, Label::kBlue, Label::kRed};
+  for (int b = 0; b < 8; ++b) {
+    const Label l = others[rng.uniform(0, 4)];
+    const int cx = rng.uniform(0, kW - 1), cy = rng.uniform(0, kH - 1), r = rng.uniform(2, 12);
+    for (int y = std::max(0, cy - r); y <= std::min(kH - 1, cy + r); ++y)
+      for (int x = std::max(0, cx - r); x <= std::min(kW - 1, cx + r); ++x)
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) set(x, y, l, 100);
+  }
+  const int wall = rng.uniform(10, 40);
+  for (int y = 0; y < wall; ++y)
+    for (int x = 0; x < kW; ++x)
+      set(x, y, y < wall / 2 ? Label::kUnknown : Label::kWhite, 170 + rng.uniform(-10, 10));
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (rng.uniform(0, 999) < 15) {
+        const Label l = label_from_index(static_cast<std::uint32_t>(rng.uniform(0, 8)));
+        set(x, y, l, rng.uniform(0, 255));
+      }
+  for (int x = 0; x < hal::openr::kTagPixels; ++x)
+    set(x, kH - 1, Label::kUnknown, static_cast<int>(rng.next() >> 24));
+  s.yuv = YCbCrFrame{s.bands.data(), s.bands.data() + 2 * kW, s.bands.data() + kW, kW, kH,
+                     kStride, true};
+  return s;
+}
+
+TEST(Lines, ScanIsBitExactAtEveryRoll) {
+  // The carpet and run walks have a row-stepping path for scan lines that move one row a step
+  // (rolls below 45 degrees, with the Y band) and the general one (steeper rolls, labels only).
+  // This golden was recorded with the general loops alone (lines.cpp before the row walks), so
+  // it pins the row walks to them bit for bit: both signs of roll, unrolled (step_x 0), exactly
+  // 45 degrees (|step_x| = |step_y|), upside down (scanning down the image), every edge per scan
+  // setting, the labels-only scan and the tag row. The digest covers the scan's output (edge
+  // points, scan lines, flags), not the chaining and fitting after it.
+  const ScanScene scenes[2] = {scan_scene(11), scan_scene(12)};
+  std::vector<std::int32_t> rolls_urad;
+  for (int k = -12; k <= 12; ++k) rolls_urad.push_back(k * 250000);
+  for (std::int32_t r : {785398, -785398, 1570796, 40000, -40000}) rolls_urad.push_back(r);
+  struct Setting {
+    const char* key;
+    bool luma;
+    std::int32_t edges, min_green, contrast_y, contrast_pct;
+  };
+  const Setting settings[] = {{"scan_default", true, 1, 2, 16, 40},
+                              {"scan_edges4", true, 4, 2, 16, 40},
+                              {"scan_loose", true, 2, 1, 1, 0},
+                              {"scan_labels_only", false, 2, 2, 16, 40}};
+  auto out = std::make_unique<LineResult>();
+  Golden g("vision_lines_scan");
+  std::int32_t field_edges = 0, border_edges = 0;
+  for (const Setting& st : settings) {
+    LineParams p;
+    p.max_edges_per_scan = st.edges;
+    p.min_green_px = st.min_green;
+    p.min_line_contrast_y = st.contrast_y;
+    p.min_line_contrast_pct = st.contrast_pct;
+    Digest d;
+    for (const std::int32_t tilt_urad : {-300000, -120000}) {
+      for (const std::int32_t roll_urad : rolls_urad) {
+        const CameraFrame cam =
+            camera_frame(CameraPose{tilt_urad, 0, 0, 0, roll_urad}, CameraModel{});
+        const Horizon hz = compute_horizon(cam, 208);
+        for (const ScanScene& sc : scenes) {
+          LineStatus status;
+          AIBO_EXPECT_NO_ALLOC(status = detect_lines(*sc.img, st.luma ? &sc.yuv : nullptr, cam,
+                                                     hz, p, *out));
+          ASSERT_EQ(status, LineStatus::kOk) << st.key << " " << roll_urad;
+          d.add_u16(out->edge_count).add_u8(out->scan_lines).add_bool(out->edges_truncated);
+          for (int i = 0; i < out->edge_count; ++i) {
+            const EdgePoint& e = out->edges[i];
+            d.add_i32(e.x_q4).add_i32(e.y_q4).add_i16(e.scan).add_u8(static_cast<std::uint8_t>(e.type));
+            (e.type == LineType::kFieldLine ? field_edges : border_edges) += 1;
+          }
+        }
+      }
+    }
+    EXPECT_TRUE(g.digest(st.key, d)) << st.key;
+  }
+  // The scenes give both kinds of edge in numbers (else the digest would pin little).
+  EXPECT_GT(field_edges, 1000);
+  EXPECT_GT(border_edges, 1000);
+}
+
+}  // namespace
+}  // namespace aibo::vision

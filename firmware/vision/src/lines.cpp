@@ -222,6 +222,78 @@ struct ScanRun {
   Walk at;                             // the walk, moved to the pixel beyond the run
 };
 
+// The row walks. A scan line whose step moves exactly one row (|step_y| one pixel: every scan
+// line unless the camera rolls by 45 degrees or more) is walked with a pointer to the label row
+// and one to the Y row, each moved by one row a step: an addition instead of the per-pixel
+// multiplications of img.px[y][x] and luma[y * stride + x]. x = fx >> 16 is stepped only when the
+// scan line is rolled (kRolled, step_x != 0); unrolled it is the same in every row. A walk never
+// steps past its last pixel (`last`), so every row pointer formed points into px and every Y
+// pointer into the frame. The position, the pixels left and the run's last pixel are computed
+// once from the number of steps at the end; the counts stay in registers (a ScanRun written
+// every pixel cost 5 stores a pixel on a white wall). The result is that of the general loops
+// below bit for bit (tests/vision/test_lines.cpp compares both at every roll).
+using LabelRow = const std::uint8_t (*)[kMaxWidth];
+
+// Moves a walk on by steps pixels (|steps x step| below 2^26: positions stay below 2^25).
+inline void advance_walk(Walk& io, std::int32_t steps) {
+  io.fx += steps * io.step_x;
+  io.fy += steps * io.step_y;
+  io.left -= steps;
+}
+
+template <bool kRolled>
+inline void walk_rows(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
+                      std::int32_t tag_end, std::int32_t g_q4, const LineParams& p,
+                      const Walk& wk, ScanRun& r) {
+  const std::int32_t contrast_q4 = p.min_line_contrast_y * 16, pct = p.min_line_contrast_pct;
+  const std::int32_t dy = wk.step_y > 0 ? 1 : -1;
+  const std::int32_t y0 = wk.fy >> 16;
+  const LabelRow first = &img.px[y0];
+  const LabelRow last = &img.px[y0 + (wk.left - 1) * dy];
+  const LabelRow tag_row = &img.px[img.height - 1];  // its first tag_end bytes are no luminance
+  LabelRow row = first;
+  const std::uint8_t* yrow = luma + y0 * stride;
+  const std::int32_t ystep = dy * stride;
+  const std::int32_t sx = wk.step_x;
+  std::int32_t fx = wk.fx, x = fx >> 16;
+  std::int32_t white = 0, lit = 0;  // lit: unknown or carpet pixels of the run brighter than g
+  std::uint8_t beyond = 0xff;
+  std::int32_t steps = wk.left;
+  for (;;) {
+    const std::uint8_t q = (*row)[x];
+    // Y decides only for unknown and carpet pixels: white is in the run and bright anyway.
+    if (q == kWhite) {
+      ++white;
+    } else if (q == kUnknown) {
+      if ((row != tag_row || x >= tag_end) && brighter(yrow[x] * 16, g_q4, contrast_q4, pct))
+        ++lit;
+    } else if (q == kGreen && brighter(yrow[x] * 16, g_q4, contrast_q4, pct)) {
+      ++lit;
+    } else {
+      beyond = q;
+      steps = static_cast<std::int32_t>(row - first) * dy;
+      break;
+    }
+    if (row == last) break;
+    row += dy;
+    yrow += ystep;
+    if (kRolled) {
+      fx += sx;
+      x = fx >> 16;
+    }
+  }
+  r.white = white;
+  r.bright = white + lit;
+  r.pixels = steps;
+  // The run's last pixel; an empty run's is its first (as the general loop leaves it).
+  const std::int32_t back = steps > 0 ? steps - 1 : 0;
+  r.last_x = (wk.fx + back * wk.step_x) >> 16;
+  r.last_y = (wk.fy + back * wk.step_y) >> 16;
+  r.beyond = beyond;
+  r.at = wk;
+  advance_walk(r.at, steps);
+}
+
 // Walks a run of white, of unknown (the optics blur mixes a thin line's pixels with the carpet,
 // and those mixed pixels are no colour class) and of carpet-labelled pixels brighter than the
 // carpet (a far line thinner than a pixel), from the walk's position; stops on the first pixel
@@ -230,6 +302,13 @@ __attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_
                                         std::int32_t stride, std::int32_t tag_end,
                                         std::int32_t g_q4, const LineParams& p, Walk wk,
                                         ScanRun& r) {
+  if (luma != nullptr && wk.left > 0 && (wk.step_y == 65536 || wk.step_y == -65536)) {
+    if (wk.step_x == 0)
+      walk_rows<false>(img, luma, stride, tag_end, g_q4, p, wk, r);
+    else
+      walk_rows<true>(img, luma, stride, tag_end, g_q4, p, wk, r);
+    return;
+  }
   const std::int32_t last_row = img.height - 1;
   const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
   r.white = r.bright = r.pixels = 0;
@@ -265,6 +344,75 @@ struct CarpetTest {
   std::int32_t stride, min_green, contrast_q4, contrast_pct;
 };
 
+// seek_run's row walk with the Y band (see walk_rows), io.left > stop_left. The carpet count
+// only matters up to min_green, so the walk has two loops: one gathering min_green carpet pixels
+// in a row (any other label starts it again), and one on carpet after them, where a white or
+// unknown pixel or a brighter carpet pixel ends the search and any other label goes back to the
+// first. The second is the common case and carries neither the count nor its tests.
+template <bool kRolled>
+inline bool seek_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
+                      std::int32_t* green_y_q4) {
+  const std::int32_t min_green = ct.min_green;
+  const std::int32_t contrast_q4 = ct.contrast_q4, contrast_pct = ct.contrast_pct;
+  const std::int32_t n = io.left - stop_left;  // pixels to walk at most
+  const std::int32_t dy = io.step_y > 0 ? 1 : -1;
+  const std::int32_t y0 = io.fy >> 16;
+  const LabelRow first = &ct.img->px[y0];
+  const LabelRow last = &ct.img->px[y0 + (n - 1) * dy];
+  LabelRow row = first;
+  const std::uint8_t* yrow = ct.luma + y0 * ct.stride;
+  const std::int32_t ystep = dy * ct.stride;
+  const std::int32_t sx = io.step_x;
+  std::int32_t fx = io.fx, x = fx >> 16;
+  std::int32_t g_q4 = 0;
+  const auto step = [&] {
+    row += dy;
+    yrow += ystep;
+    if (kRolled) {
+      fx += sx;
+      x = fx >> 16;
+    }
+  };
+  // Found: the walk stands on the current pixel; not found: it has walked all n.
+  const auto finish = [&](bool found) {
+    advance_walk(io, found ? static_cast<std::int32_t>(row - first) * dy : n);
+    *green_y_q4 = g_q4;
+    return found;
+  };
+  for (;;) {
+    std::int32_t green = 0;
+    while (green < min_green) {
+      if ((*row)[x] == kGreen) {
+        const std::int32_t y16 = yrow[x] * 16;
+        // Non-negative sum: the shift is a division by 4.
+        g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
+        ++green;
+      } else {
+        green = 0;
+      }
+      if (row == last) return finish(false);
+      step();
+    }
+    for (;;) {
+      const std::uint8_t l = (*row)[x];
+      if (__builtin_expect(l != kGreen, 0)) {
+        if (l == kWhite || l == kUnknown) return finish(true);
+        break;
+      }
+      // brighter(), with d reused by the level's update: 4 g + d = 3 g + Y >= 0. Carpet is
+      // rarely brighter by the contrast: the expectation keeps the products off the common path.
+      const std::int32_t d = yrow[x] * 16 - g_q4;
+      if (__builtin_expect(d >= contrast_q4, 0) && d * 100 >= g_q4 * contrast_pct)
+        return finish(true);
+      g_q4 = (4 * g_q4 + d) >> 2;
+      if (__builtin_expect(row == last, 0)) return finish(false);
+      step();
+    }
+    if (row == last) return finish(false);
+    step();
+  }
+}
+
 // Walks carpet from the walk's position until a run can start: a white or unknown pixel after at
 // least min_green carpet pixels, or a carpet-labelled pixel brighter than the carpet's running
 // level. Returns false when the walk reaches stop_left first; otherwise the walk stands on the
@@ -272,6 +420,9 @@ struct CarpetTest {
 // walk_run: this loop is where the time goes and keeps everything in registers.
 __attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
                                         std::int32_t* green_y_q4) {
+  if (ct.luma != nullptr && io.left > stop_left && (io.step_y == 65536 || io.step_y == -65536))
+    return io.step_x == 0 ? seek_rows<false>(ct, io, stop_left, green_y_q4)
+                          : seek_rows<true>(ct, io, stop_left, green_y_q4);
   const LabelImage& img = *ct.img;
   const std::uint8_t* const luma = ct.luma;
   const std::int32_t stride = ct.stride, min_green = ct.min_green;
