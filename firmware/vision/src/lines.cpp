@@ -252,63 +252,63 @@ inline void walk_rows(const LabelImage& img, const std::uint8_t* luma, std::int3
   const LabelRow last = &img.px[y0 + (wk.left - 1) * dy];
   const LabelRow tag_row = &img.px[img.height - 1];  // its first tag_end bytes are no luminance
   LabelRow row = first;
-  const std::uint8_t* yrow = luma + y0 * stride;
-  const std::int32_t ystep = dy * stride;
   const std::int32_t sx = wk.step_x;
   std::int32_t fx = wk.fx, x = fx >> 16;
+  // Unrolled, x is the same in every row: folded into the Y pointer once.
+  const std::uint8_t* yrow = luma + y0 * stride + (kRolled ? 0 : x);
+  const std::int32_t ystep = dy * stride;
   std::int32_t white = 0, lit = 0;  // lit: unknown or carpet pixels of the run brighter than g
-  std::uint8_t beyond = 0xff;
-  std::int32_t steps = wk.left;
-  for (;;) {
-    const std::uint8_t q = (*row)[x];
-    // Y decides only for unknown and carpet pixels: white is in the run and bright anyway.
-    if (q == kWhite) {
-      ++white;
-    } else if (q == kUnknown) {
-      if ((row != tag_row || x >= tag_end) && brighter(yrow[x] * 16, g_q4, contrast_q4, pct))
-        ++lit;
-    } else if (q == kGreen && brighter(yrow[x] * 16, g_q4, contrast_q4, pct)) {
-      ++lit;
-    } else {
-      beyond = q;
-      steps = static_cast<std::int32_t>(row - first) * dy;
-      break;
-    }
-    if (row == last) break;
+  const auto step = [&] {
     row += dy;
     yrow += ystep;
     if (kRolled) {
       fx += sx;
       x = fx >> 16;
     }
+  };
+  const auto bright = [&] {
+    return brighter(yrow[kRolled ? x : 0] * 16, g_q4, contrast_q4, pct);
+  };
+  // steps: pixels walked (the run's); beyond: the label that ended it, 0xff the image end.
+  const auto finish = [&](std::int32_t steps, std::uint8_t beyond) {
+    r.white = white;
+    r.bright = white + lit;
+    r.pixels = steps;
+    // The run's last pixel; an empty run's is its first (as the general loop leaves it).
+    const std::int32_t back = steps > 0 ? steps - 1 : 0;
+    r.last_x = (wk.fx + back * wk.step_x) >> 16;
+    r.last_y = (wk.fy + back * wk.step_y) >> 16;
+    r.beyond = beyond;
+    r.at = wk;
+    advance_walk(r.at, steps);
+  };
+  for (;;) {
+    std::uint8_t q = (*row)[x];
+    // A painted line's or a wall's core: no Y read (white is in the run and bright anyway).
+    while (q == kWhite) {
+      ++white;
+      if (row == last) return finish(wk.left, 0xff);
+      step();
+      q = (*row)[x];
+    }
+    if (q == kUnknown) {
+      if ((row != tag_row || x >= tag_end) && bright()) ++lit;
+    } else if (q == kGreen && bright()) {
+      ++lit;
+    } else {
+      return finish(static_cast<std::int32_t>(row - first) * dy, q);
+    }
+    if (row == last) return finish(wk.left, 0xff);
+    step();
   }
-  r.white = white;
-  r.bright = white + lit;
-  r.pixels = steps;
-  // The run's last pixel; an empty run's is its first (as the general loop leaves it).
-  const std::int32_t back = steps > 0 ? steps - 1 : 0;
-  r.last_x = (wk.fx + back * wk.step_x) >> 16;
-  r.last_y = (wk.fy + back * wk.step_y) >> 16;
-  r.beyond = beyond;
-  r.at = wk;
-  advance_walk(r.at, steps);
 }
 
-// Walks a run of white, of unknown (the optics blur mixes a thin line's pixels with the carpet,
-// and those mixed pixels are no colour class) and of carpet-labelled pixels brighter than the
-// carpet (a far line thinner than a pixel), from the walk's position; stops on the first pixel
-// beyond it. Kept out of line: the carpet loop around it keeps its registers.
-__attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_t* luma,
-                                        std::int32_t stride, std::int32_t tag_end,
-                                        std::int32_t g_q4, const LineParams& p, Walk wk,
-                                        ScanRun& r) {
-  if (luma != nullptr && wk.left > 0 && (wk.step_y == 65536 || wk.step_y == -65536)) {
-    if (wk.step_x == 0)
-      walk_rows<false>(img, luma, stride, tag_end, g_q4, p, wk, r);
-    else
-      walk_rows<true>(img, luma, stride, tag_end, g_q4, p, wk, r);
-    return;
-  }
+// The general loop: any step, with or without the Y band. Cold (steep rolls, labels only): out
+// of the way of the row walks in the instruction cache.
+__attribute__((noinline, cold)) void walk_general(const LabelImage& img,
+                                                  const std::uint8_t* luma, std::int32_t stride,
+                                                  std::int32_t tag_end, std::int32_t g_q4,
+                                                  const LineParams& p, Walk wk, ScanRun& r) {
   const std::int32_t last_row = img.height - 1;
   const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
   r.white = r.bright = r.pixels = 0;
@@ -337,6 +337,22 @@ __attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_
   r.at = wk;
 }
 
+// Walks a run of white, of unknown (the optics blur mixes a thin line's pixels with the carpet,
+// and those mixed pixels are no colour class) and of carpet-labelled pixels brighter than the
+// carpet (a far line thinner than a pixel), from the walk's position; stops on the first pixel
+// beyond it. Kept out of line: the carpet loop around it keeps its registers.
+__attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_t* luma,
+                                        std::int32_t stride, std::int32_t tag_end,
+                                        std::int32_t g_q4, const LineParams& p, Walk wk,
+                                        ScanRun& r) {
+  if (luma == nullptr || wk.left <= 0 || (wk.step_y != 65536 && wk.step_y != -65536))
+    walk_general(img, luma, stride, tag_end, g_q4, p, wk, r);
+  else if (wk.step_x == 0)
+    walk_rows<false>(img, luma, stride, tag_end, g_q4, p, wk, r);
+  else
+    walk_rows<true>(img, luma, stride, tag_end, g_q4, p, wk, r);
+}
+
 // What the carpet walk needs, gathered so that it runs in registers.
 struct CarpetTest {
   const LabelImage* img;
@@ -360,10 +376,10 @@ inline bool seek_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
   const LabelRow first = &ct.img->px[y0];
   const LabelRow last = &ct.img->px[y0 + (n - 1) * dy];
   LabelRow row = first;
-  const std::uint8_t* yrow = ct.luma + y0 * ct.stride;
-  const std::int32_t ystep = dy * ct.stride;
   const std::int32_t sx = io.step_x;
   std::int32_t fx = io.fx, x = fx >> 16;
+  const std::uint8_t* yrow = ct.luma + y0 * ct.stride + (kRolled ? 0 : x);  // as in walk_rows
+  const std::int32_t ystep = dy * ct.stride;
   std::int32_t g_q4 = 0;
   const auto step = [&] {
     row += dy;
@@ -383,7 +399,7 @@ inline bool seek_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
     std::int32_t green = 0;
     while (green < min_green) {
       if ((*row)[x] == kGreen) {
-        const std::int32_t y16 = yrow[x] * 16;
+        const std::int32_t y16 = yrow[kRolled ? x : 0] * 16;
         // Non-negative sum: the shift is a division by 4.
         g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
         ++green;
@@ -401,7 +417,7 @@ inline bool seek_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
       }
       // brighter(), with d reused by the level's update: 4 g + d = 3 g + Y >= 0. Carpet is
       // rarely brighter by the contrast: the expectation keeps the products off the common path.
-      const std::int32_t d = yrow[x] * 16 - g_q4;
+      const std::int32_t d = yrow[kRolled ? x : 0] * 16 - g_q4;
       if (__builtin_expect(d >= contrast_q4, 0) && d * 100 >= g_q4 * contrast_pct)
         return finish(true);
       g_q4 = (4 * g_q4 + d) >> 2;
@@ -413,16 +429,10 @@ inline bool seek_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
   }
 }
 
-// Walks carpet from the walk's position until a run can start: a white or unknown pixel after at
-// least min_green carpet pixels, or a carpet-labelled pixel brighter than the carpet's running
-// level. Returns false when the walk reaches stop_left first; otherwise the walk stands on the
-// run's first pixel and *green_y_q4 holds the carpet's level. Out of line for the same reason as
-// walk_run: this loop is where the time goes and keeps everything in registers.
-__attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
-                                        std::int32_t* green_y_q4) {
-  if (ct.luma != nullptr && io.left > stop_left && (io.step_y == 65536 || io.step_y == -65536))
-    return io.step_x == 0 ? seek_rows<false>(ct, io, stop_left, green_y_q4)
-                          : seek_rows<true>(ct, io, stop_left, green_y_q4);
+// seek_run's general loop (see walk_general).
+__attribute__((noinline, cold)) bool seek_general(const CarpetTest& ct, Walk& io,
+                                                  std::int32_t stop_left,
+                                                  std::int32_t* green_y_q4) {
   const LabelImage& img = *ct.img;
   const std::uint8_t* const luma = ct.luma;
   const std::int32_t stride = ct.stride, min_green = ct.min_green;
@@ -462,6 +472,19 @@ __attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int
   io.left = left;
   *green_y_q4 = g_q4;
   return found;
+}
+
+// Walks carpet from the walk's position until a run can start: a white or unknown pixel after at
+// least min_green carpet pixels, or a carpet-labelled pixel brighter than the carpet's running
+// level. Returns false when the walk reaches stop_left first; otherwise the walk stands on the
+// run's first pixel and *green_y_q4 holds the carpet's level. Out of line for the same reason as
+// walk_run: this loop is where the time goes and keeps everything in registers.
+__attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
+                                        std::int32_t* green_y_q4) {
+  if (ct.luma == nullptr || io.left <= stop_left || (io.step_y != 65536 && io.step_y != -65536))
+    return seek_general(ct, io, stop_left, green_y_q4);
+  return io.step_x == 0 ? seek_rows<false>(ct, io, stop_left, green_y_q4)
+                        : seek_rows<true>(ct, io, stop_left, green_y_q4);
 }
 
 // Whether (x, y) (Q4) projects onto the segment of l, extended by margin_q4 at both ends. The
