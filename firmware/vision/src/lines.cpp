@@ -222,95 +222,28 @@ struct ScanRun {
   Walk at;                             // the walk, moved to the pixel beyond the run
 };
 
-// The row walks. A scan line whose step moves exactly one row (|step_y| one pixel: every scan
-// line unless the camera rolls by 45 degrees or more) is walked with a pointer to the label row
-// and one to the Y row, each moved by one row a step: an addition instead of the per-pixel
-// multiplications of img.px[y][x] and luma[y * stride + x]. x = fx >> 16 is stepped only when the
-// scan line is rolled (kRolled, step_x != 0); unrolled it is the same in every row. A walk never
-// steps past its last pixel (`last`), so every row pointer formed points into px and every Y
-// pointer into the frame. The position, the pixels left and the run's last pixel are computed
-// once from the number of steps at the end; the counts stay in registers (a ScanRun written
-// every pixel cost 5 stores a pixel on a white wall). The result is that of the general loops
-// below bit for bit (tests/vision/test_lines.cpp compares both at every roll).
-using LabelRow = const std::uint8_t (*)[kMaxWidth];
+// What the scan walks need, gathered so that they run in registers.
+struct CarpetTest {
+  const LabelImage* img;
+  const std::uint8_t* luma;  // nullptr: labels only
+  std::int32_t stride, min_green, contrast_q4, contrast_pct;
+  std::int32_t tag_end;  // the last row's first tag_end bytes are tag bytes, no luminance
+};
 
-// Moves a walk on by steps pixels (|steps x step| below 2^26: positions stay below 2^25).
-inline void advance_walk(Walk& io, std::int32_t steps) {
-  io.fx += steps * io.step_x;
-  io.fy += steps * io.step_y;
-  io.left -= steps;
-}
-
-template <bool kRolled>
-inline void walk_rows(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
-                      std::int32_t tag_end, std::int32_t g_q4, const LineParams& p,
-                      const Walk& wk, ScanRun& r) {
-  const std::int32_t contrast_q4 = p.min_line_contrast_y * 16, pct = p.min_line_contrast_pct;
-  const std::int32_t dy = wk.step_y > 0 ? 1 : -1;
-  const std::int32_t y0 = wk.fy >> 16;
-  const LabelRow first = &img.px[y0];
-  const LabelRow last = &img.px[y0 + (wk.left - 1) * dy];
-  const LabelRow tag_row = &img.px[img.height - 1];  // its first tag_end bytes are no luminance
-  LabelRow row = first;
-  const std::int32_t sx = wk.step_x;
-  std::int32_t fx = wk.fx, x = fx >> 16;
-  // Unrolled, x is the same in every row: folded into the Y pointer once.
-  const std::uint8_t* yrow = luma + y0 * stride + (kRolled ? 0 : x);
-  const std::int32_t ystep = dy * stride;
-  std::int32_t white = 0, lit = 0;  // lit: unknown or carpet pixels of the run brighter than g
-  const auto step = [&] {
-    row += dy;
-    yrow += ystep;
-    if (kRolled) {
-      fx += sx;
-      x = fx >> 16;
-    }
-  };
-  const auto bright = [&] {
-    return brighter(yrow[kRolled ? x : 0] * 16, g_q4, contrast_q4, pct);
-  };
-  // steps: pixels walked (the run's); beyond: the label that ended it, 0xff the image end.
-  const auto finish = [&](std::int32_t steps, std::uint8_t beyond) {
-    r.white = white;
-    r.bright = white + lit;
-    r.pixels = steps;
-    // The run's last pixel; an empty run's is its first (as the general loop leaves it).
-    const std::int32_t back = steps > 0 ? steps - 1 : 0;
-    r.last_x = (wk.fx + back * wk.step_x) >> 16;
-    r.last_y = (wk.fy + back * wk.step_y) >> 16;
-    r.beyond = beyond;
-    r.at = wk;
-    advance_walk(r.at, steps);
-  };
-  for (;;) {
-    std::uint8_t q = (*row)[x];
-    // A painted line's or a wall's core: no Y read (white is in the run and bright anyway).
-    while (q == kWhite) {
-      ++white;
-      if (row == last) return finish(wk.left, 0xff);
-      step();
-      q = (*row)[x];
-    }
-    if (q == kUnknown) {
-      if ((row != tag_row || x >= tag_end) && bright()) ++lit;
-    } else if (q == kGreen && bright()) {
-      ++lit;
-    } else {
-      return finish(static_cast<std::int32_t>(row - first) * dy, q);
-    }
-    if (row == last) return finish(wk.left, 0xff);
-    step();
-  }
-}
-
-// The general loop: any step, with or without the Y band. Cold (steep rolls, labels only): out
+// The general walks: any step, with or without the Y band. Cold (steep rolls, labels only): out
 // of the way of the row walks in the instruction cache.
-__attribute__((noinline, cold)) void walk_general(const LabelImage& img,
-                                                  const std::uint8_t* luma, std::int32_t stride,
-                                                  std::int32_t tag_end, std::int32_t g_q4,
-                                                  const LineParams& p, Walk wk, ScanRun& r) {
+//
+// walk_general walks a run of white, of unknown (the optics blur mixes a thin line's pixels with
+// the carpet, and those mixed pixels are no colour class) and of carpet-labelled pixels brighter
+// than the carpet (a far line thinner than a pixel), from the walk's position; it stops on the
+// first pixel beyond it.
+__attribute__((noinline, cold)) void walk_general(const CarpetTest& ct, std::int32_t g_q4, Walk wk,
+                                                  ScanRun& r) {
+  const LabelImage& img = *ct.img;
+  const std::uint8_t* const luma = ct.luma;
+  const std::int32_t stride = ct.stride, tag_end = ct.tag_end;
   const std::int32_t last_row = img.height - 1;
-  const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
+  const std::int32_t contrast_q4 = ct.contrast_q4;
   r.white = r.bright = r.pixels = 0;
   r.beyond = 0xff;
   r.last_x = wk.fx >> 16;
@@ -319,8 +252,7 @@ __attribute__((noinline, cold)) void walk_general(const LabelImage& img,
     const std::int32_t qx = wk.fx >> 16, qy = wk.fy >> 16;
     const std::uint8_t q = img.px[qy][qx];
     const bool lit = luma != nullptr && (q != kUnknown || qy != last_row || qx >= tag_end) &&
-                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4,
-                              p.min_line_contrast_pct);
+                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4, ct.contrast_pct);
     if (q != kWhite && q != kUnknown && !(q == kGreen && lit)) {
       r.beyond = q;
       break;
@@ -337,99 +269,10 @@ __attribute__((noinline, cold)) void walk_general(const LabelImage& img,
   r.at = wk;
 }
 
-// Walks a run of white, of unknown (the optics blur mixes a thin line's pixels with the carpet,
-// and those mixed pixels are no colour class) and of carpet-labelled pixels brighter than the
-// carpet (a far line thinner than a pixel), from the walk's position; stops on the first pixel
-// beyond it. Kept out of line: the carpet loop around it keeps its registers.
-__attribute__((noinline)) void walk_run(const LabelImage& img, const std::uint8_t* luma,
-                                        std::int32_t stride, std::int32_t tag_end,
-                                        std::int32_t g_q4, const LineParams& p, Walk wk,
-                                        ScanRun& r) {
-  if (luma == nullptr || wk.left <= 0 || (wk.step_y != 65536 && wk.step_y != -65536))
-    walk_general(img, luma, stride, tag_end, g_q4, p, wk, r);
-  else if (wk.step_x == 0)
-    walk_rows<false>(img, luma, stride, tag_end, g_q4, p, wk, r);
-  else
-    walk_rows<true>(img, luma, stride, tag_end, g_q4, p, wk, r);
-}
-
-// What the carpet walk needs, gathered so that it runs in registers.
-struct CarpetTest {
-  const LabelImage* img;
-  const std::uint8_t* luma;  // nullptr: labels only
-  std::int32_t stride, min_green, contrast_q4, contrast_pct;
-};
-
-// seek_run's row walk with the Y band (see walk_rows), io.left > stop_left. The carpet count
-// only matters up to min_green, so the walk has two loops: one gathering min_green carpet pixels
-// in a row (any other label starts it again), and one on carpet after them, where a white or
-// unknown pixel or a brighter carpet pixel ends the search and any other label goes back to the
-// first. The second is the common case and carries neither the count nor its tests.
-template <bool kRolled>
-inline bool seek_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
-                      std::int32_t* green_y_q4) {
-  const std::int32_t min_green = ct.min_green;
-  const std::int32_t contrast_q4 = ct.contrast_q4, contrast_pct = ct.contrast_pct;
-  const std::int32_t n = io.left - stop_left;  // pixels to walk at most
-  const std::int32_t dy = io.step_y > 0 ? 1 : -1;
-  const std::int32_t y0 = io.fy >> 16;
-  const LabelRow first = &ct.img->px[y0];
-  const LabelRow last = &ct.img->px[y0 + (n - 1) * dy];
-  LabelRow row = first;
-  const std::int32_t sx = io.step_x;
-  std::int32_t fx = io.fx, x = fx >> 16;
-  const std::uint8_t* yrow = ct.luma + y0 * ct.stride + (kRolled ? 0 : x);  // as in walk_rows
-  const std::int32_t ystep = dy * ct.stride;
-  std::int32_t g_q4 = 0;
-  const auto step = [&] {
-    row += dy;
-    yrow += ystep;
-    if (kRolled) {
-      fx += sx;
-      x = fx >> 16;
-    }
-  };
-  // Found: the walk stands on the current pixel; not found: it has walked all n.
-  const auto finish = [&](bool found) {
-    advance_walk(io, found ? static_cast<std::int32_t>(row - first) * dy : n);
-    *green_y_q4 = g_q4;
-    return found;
-  };
-  for (;;) {
-    std::int32_t green = 0;
-    while (green < min_green) {
-      if ((*row)[x] == kGreen) {
-        const std::int32_t y16 = yrow[kRolled ? x : 0] * 16;
-        // Non-negative sum: the shift is a division by 4.
-        g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
-        ++green;
-      } else {
-        green = 0;
-      }
-      if (row == last) return finish(false);
-      step();
-    }
-    for (;;) {
-      const std::uint8_t l = (*row)[x];
-      if (__builtin_expect(l != kGreen, 0)) {
-        if (l == kWhite || l == kUnknown) return finish(true);
-        break;
-      }
-      // brighter(), with d reused by the level's update: 4 g + d = 3 g + Y >= 0. Carpet is
-      // rarely brighter by the contrast: the expectation keeps the products off the common path.
-      const std::int32_t d = yrow[kRolled ? x : 0] * 16 - g_q4;
-      if (__builtin_expect(d >= contrast_q4, 0) && d * 100 >= g_q4 * contrast_pct)
-        return finish(true);
-      g_q4 = (4 * g_q4 + d) >> 2;
-      if (__builtin_expect(row == last, 0)) return finish(false);
-      step();
-    }
-    if (row == last) return finish(false);
-    step();
-  }
-}
-
-// seek_run's general loop (see walk_general).
+// seek_general walks carpet from the walk's position until a run can start: a white or unknown
+// pixel after at least min_green carpet pixels, or a carpet-labelled pixel brighter than the
+// carpet's running level. Returns false when the walk reaches stop_left first; otherwise the walk
+// stands on the run's first pixel and *green_y_q4 holds the carpet's level.
 __attribute__((noinline, cold)) bool seek_general(const CarpetTest& ct, Walk& io,
                                                   std::int32_t stop_left,
                                                   std::int32_t* green_y_q4) {
@@ -474,17 +317,155 @@ __attribute__((noinline, cold)) bool seek_general(const CarpetTest& ct, Walk& io
   return found;
 }
 
-// Walks carpet from the walk's position until a run can start: a white or unknown pixel after at
-// least min_green carpet pixels, or a carpet-labelled pixel brighter than the carpet's running
-// level. Returns false when the walk reaches stop_left first; otherwise the walk stands on the
-// run's first pixel and *green_y_q4 holds the carpet's level. Out of line for the same reason as
-// walk_run: this loop is where the time goes and keeps everything in registers.
-__attribute__((noinline)) bool seek_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
-                                        std::int32_t* green_y_q4) {
-  if (ct.luma == nullptr || io.left <= stop_left || (io.step_y != 65536 && io.step_y != -65536))
-    return seek_general(ct, io, stop_left, green_y_q4);
-  return io.step_x == 0 ? seek_rows<false>(ct, io, stop_left, green_y_q4)
-                        : seek_rows<true>(ct, io, stop_left, green_y_q4);
+// The row walk: a scan line whose step moves exactly one row (|step_y| one pixel: every scan line
+// unless the camera rolls by 45 degrees or more), with the Y band, is walked with a pointer to
+// the label row and one to the Y row, each moved by one row a step: an addition instead of the
+// per-pixel multiplications of img.px[y][x] and luma[y * stride + x]. x = fx >> 16 is stepped
+// only when the scan line is rolled (kRolled, step_x != 0); unrolled it is the same in every row
+// and folded into the Y pointer. A walk never steps past its last pixel, so every row pointer
+// formed points into px and every Y pointer into the frame. The search and the run's walk are one
+// function: the run's walk goes on from the search's registers (a call of its own cost about 100
+// instructions a run in set-up and result). Positions, pixels left and the run's last pixel are
+// computed once from the number of steps at the end; the counts stay in registers (a ScanRun
+// written every pixel cost 5 stores a pixel on a white wall). The result is that of the general
+// walks above bit for bit (tests/vision/test_lines.cpp, ScanIsBitExactAtEveryRoll).
+using LabelRow = const std::uint8_t (*)[kMaxWidth];
+
+// Moves a walk on by steps pixels (|steps x step| below 2^26: positions stay below 2^25).
+inline void advance_walk(Walk& io, std::int32_t steps) {
+  io.fx += steps * io.step_x;
+  io.fy += steps * io.step_y;
+  io.left -= steps;
+}
+
+// io.left > stop_left. The search: the carpet count only matters up to min_green, so it has two
+// loops, one gathering min_green carpet pixels in a row (any other label starts it again), and one
+// on carpet after them, where a white or unknown pixel or a brighter carpet pixel starts a run and
+// any other label goes back to the first. The second is the common case and carries neither the
+// count nor its tests.
+template <bool kRolled>
+inline bool scan_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left, ScanRun& r) {
+  const std::int32_t min_green = ct.min_green;
+  const std::int32_t contrast_q4 = ct.contrast_q4, contrast_pct = ct.contrast_pct;
+  const std::int32_t n = io.left - stop_left;  // pixels the search walks at most
+  const std::int32_t dy = io.step_y > 0 ? 1 : -1;
+  const std::int32_t y0 = io.fy >> 16;
+  const LabelRow first = &ct.img->px[y0];
+  const LabelRow stop = &ct.img->px[y0 + (n - 1) * dy];  // the search's last pixel
+  LabelRow row = first;
+  const std::int32_t sx = io.step_x;
+  std::int32_t fx = io.fx, x = fx >> 16;
+  const std::uint8_t* yrow = ct.luma + y0 * ct.stride + (kRolled ? 0 : x);
+  const std::int32_t ystep = dy * ct.stride;
+  std::int32_t g_q4 = 0;
+  const auto step = [&] {
+    row += dy;
+    yrow += ystep;
+    if (kRolled) {
+      fx += sx;
+      x = fx >> 16;
+    }
+  };
+  const auto luma_q4 = [&] { return yrow[kRolled ? x : 0] * 16; };
+  // The run from the current pixel: as walk_general, io moved to its first pixel.
+  const auto walk = [&] {
+    const std::int32_t left0 = io.left;
+    advance_walk(io, static_cast<std::int32_t>(row - first) * dy);
+    const LabelRow run_first = row;
+    const LabelRow last = &ct.img->px[y0 + (left0 - 1) * dy];  // the scan line's last pixel
+    const LabelRow tag_row = &ct.img->px[ct.img->height - 1];
+    std::int32_t white = 0, lit = 0;  // lit: unknown or carpet pixels of the run brighter than g
+    const auto finish = [&](std::int32_t steps, std::uint8_t beyond) {
+      r.white = white;
+      r.bright = white + lit;
+      r.pixels = steps;
+      // The run's last pixel; an empty run's is its first (as the general walk leaves it).
+      const std::int32_t back = steps > 0 ? steps - 1 : 0;
+      r.last_x = (io.fx + back * io.step_x) >> 16;
+      r.last_y = (io.fy + back * io.step_y) >> 16;
+      r.beyond = beyond;
+      r.at = io;
+      advance_walk(r.at, steps);
+      return true;
+    };
+    for (;;) {
+      std::uint8_t q = (*row)[x];
+      // A painted line's or a wall's core: no Y read (white is in the run and bright anyway).
+      while (q == kWhite) {
+        ++white;
+        if (row == last) return finish(io.left, 0xff);
+        step();
+        q = (*row)[x];
+      }
+      if (q == kUnknown) {
+        if ((row != tag_row || x >= ct.tag_end) &&
+            brighter(luma_q4(), g_q4, contrast_q4, contrast_pct))
+          ++lit;
+      } else if (q == kGreen && brighter(luma_q4(), g_q4, contrast_q4, contrast_pct)) {
+        ++lit;
+      } else {
+        return finish(static_cast<std::int32_t>(row - run_first) * dy, q);
+      }
+      if (row == last) return finish(io.left, 0xff);
+      step();
+    }
+  };
+  const auto not_found = [&] {
+    advance_walk(io, n);
+    return false;
+  };
+  for (;;) {
+    std::int32_t green = 0;
+    while (green < min_green) {
+      if ((*row)[x] == kGreen) {
+        const std::int32_t y16 = luma_q4();
+        // Non-negative sum: the shift is a division by 4.
+        g_q4 = green == 0 ? y16 : (3 * g_q4 + y16) >> 2;
+        ++green;
+      } else {
+        green = 0;
+      }
+      if (row == stop) return not_found();
+      step();
+    }
+    bool found = false;
+    for (;;) {
+      const std::uint8_t l = (*row)[x];
+      if (__builtin_expect(l != kGreen, 0)) {
+        found = l == kWhite || l == kUnknown;
+        break;
+      }
+      // brighter(), with d reused by the level's update: 4 g + d = 3 g + Y >= 0. Carpet is
+      // rarely brighter by the contrast: the expectation keeps the products off the common path.
+      const std::int32_t d = luma_q4() - g_q4;
+      if (__builtin_expect(d >= contrast_q4, 0) && d * 100 >= g_q4 * contrast_pct) {
+        found = true;
+        break;
+      }
+      g_q4 = (4 * g_q4 + d) >> 2;
+      if (__builtin_expect(row == stop, 0)) return not_found();
+      step();
+    }
+    if (found) return walk();
+    if (row == stop) return not_found();
+    step();
+  }
+}
+
+// Walks carpet from the walk's position until a run can start (as seek_general), then the run
+// (as walk_general, into r). Returns false when the walk reaches stop_left first without a run;
+// otherwise the walk stands on the run's first pixel. Out of line: this loop is where the time
+// goes and keeps everything in registers.
+__attribute__((noinline)) bool scan_run(const CarpetTest& ct, Walk& io, std::int32_t stop_left,
+                                        ScanRun& r) {
+  if (ct.luma == nullptr || io.left <= stop_left || (io.step_y != 65536 && io.step_y != -65536)) {
+    std::int32_t g_q4;
+    if (!seek_general(ct, io, stop_left, &g_q4)) return false;
+    walk_general(ct, g_q4, io, r);
+    return true;
+  }
+  return io.step_x == 0 ? scan_rows<false>(ct, io, stop_left, r)
+                        : scan_rows<true>(ct, io, stop_left, r);
 }
 
 // Whether (x, y) (Q4) projects onto the segment of l, extended by margin_q4 at both ends. The
@@ -629,7 +610,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   const std::int32_t tag_end = yuv != nullptr && yuv->tag_row ? hal::openr::kTagPixels : 0;
   const RayPlane rays = ray_plane(cam, w, h, p);
   const CarpetTest carpet{&img, luma, stride, p.min_green_px, p.min_line_contrast_y * 16,
-                          p.min_line_contrast_pct};
+                          p.min_line_contrast_pct, tag_end};
   // See the horizon cut below: 2 x (0.5 px + 0.5 px x the horizon's slope), Q4, plus a pixel.
   const std::int32_t slope_q4 =
       hz.valid ? (hz.v_at_right_q4 > hz.v_at_left_q4 ? hz.v_at_right_q4 - hz.v_at_left_q4
@@ -698,15 +679,13 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       }
     }
     Walk wk{fx, fy, step_x_q16, step_y_q16, total};
-    std::int32_t green_y_q4 = 0;  // the carpet's running luminance along this scan line (Q4)
     std::int32_t accepted = 0;    // edges this scan line has accepted
-    while (seek_run(carpet, wk, stop_left, &green_y_q4)) {
+    ScanRun r;
+    while (scan_run(carpet, wk, stop_left, r)) {
       const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
       // The pixel before the run along the scan line (the run's first pixel at the image edge).
       const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
       const std::int32_t below_y = wk.left == total ? y : (wk.fy - wk.step_y) >> 16;
-      ScanRun r;
-      walk_run(img, luma, stride, tag_end, green_y_q4, p, wk, r);
       wk = r.at;
       const std::int32_t white = r.white, bright = r.bright, run = r.pixels;
       const std::int32_t last_x = r.last_x, last_y = r.last_y;
