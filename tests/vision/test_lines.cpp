@@ -487,8 +487,8 @@ ScanScene scan_scene(std::uint32_t seed) {
           if (core) set(x, y, Label::kWhite, 140 + rng.uniform(0, 20));
           else if (rng.uniform(0, 1)) set(x, y, Label::kUnknown, 90 + rng.uniform(0, 20));
         } else if (core) {  // far line (1) or faint streak (2), labelled carpet
-          s.bands[static_cast<std::size_t>(y) * kStride + x] =
-              static_cast<std::uint8_t>(kind == 1 ? 75 + rng.uniform(0, 35) : 60 + rng.uniform(0, 8));
+          const int luma = kind == 1 ? 75 + rng.uniform(0, 35) : 60 + rng.uniform(0, 8);
+          s.bands[static_cast<std::size_t>(y) * kStride + x] = static_cast<std::uint8_t>(luma);
         }
       }
   };
@@ -564,7 +564,8 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
           d.add_u16(out->edge_count).add_u8(out->scan_lines).add_bool(out->edges_truncated);
           for (int i = 0; i < out->edge_count; ++i) {
             const EdgePoint& e = out->edges[i];
-            d.add_i32(e.x_q4).add_i32(e.y_q4).add_i16(e.scan).add_u8(static_cast<std::uint8_t>(e.type));
+            d.add_i32(e.x_q4).add_i32(e.y_q4).add_i16(e.scan);
+            d.add_u8(static_cast<std::uint8_t>(e.type));
             (e.type == LineType::kFieldLine ? field_edges : border_edges) += 1;
           }
         }
