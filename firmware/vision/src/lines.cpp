@@ -150,25 +150,35 @@ int fast_line_width(const RayPlane& rp, std::int32_t x0, std::int32_t y0, std::i
 // side). (bx, by) is the pixel below the run, whose distance to (x0, y0) is that footprint. A
 // wall's face does not project onto the floor at its true position: its top lands far behind its
 // base (or above the horizon), so the run reads many line widths wide.
-bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t x0,
-                        std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
-                        std::int32_t by, const LineParams& p) {
+// Floor points (dmm) of a run's two ends and of the pixel below it, for the second look.
+struct RunFloor {
+  std::int64_t ax, ay, ex, ey, bgx, bgy;
+};
+
+// 1: a painted line's width; 0: not (or an end off the floor); -1: wider than the allowance
+// with all three points on the floor, in *rf (only with the ray plane): the second look across
+// may still find a line crossed at a glancing angle.
+int run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t x0,
+                       std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
+                       std::int32_t by, const LineParams& p, RunFloor* rf) {
   if (rp.ok) {
     const int fast = fast_line_width(rp, x0, y0, x1, y1, p);
-    if (fast >= 0) return fast == 1;
+    if (fast >= 0) return fast;
     // Wider than two line widths: the blur allowance, in dmm from the same rays.
     const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-    std::int64_t ax, ay, ex, ey, bgx, bgy;
-    if (!floor_point(rp, x0, y0, lim, &ax, &ay) || !floor_point(rp, x1, y1, lim, &ex, &ey) ||
-        !floor_point(rp, bx, by, lim, &bgx, &bgy))
-      return false;
+    if (!floor_point(rp, x0, y0, lim, &rf->ax, &rf->ay) ||
+        !floor_point(rp, x1, y1, lim, &rf->ex, &rf->ey) ||
+        !floor_point(rp, bx, by, lim, &rf->bgx, &rf->bgy))
+      return 0;
+    const std::int64_t ax = rf->ax, ay = rf->ay, ex = rf->ex, ey = rf->ey;
+    const std::int64_t bgx = rf->bgx, bgy = rf->bgy;
     // Within the range box (|.| <= lim < 2^35 dmm only for absurd ranges): differences below
     // 2^36, and beyond 2^29 the squares below could overflow; such a run is no painted line anyway.
     constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 29;
     const std::int64_t rx = ex - ax, ry = ey - ay, bxd = bgx - ax, byd = bgy - ay;
     if (rx > kLimDmm || rx < -kLimDmm || ry > kLimDmm || ry < -kLimDmm || bxd > kLimDmm ||
         bxd < -kLimDmm || byd > kLimDmm || byd < -kLimDmm)
-      return false;
+      return 0;
     // A pixel's footprint is below 6.5 m (2^32 dmm^2) but at the horizon: the 32-bit root then.
     const std::uint64_t px2_dmm2 = static_cast<std::uint64_t>(bxd * bxd + byd * byd);
     const std::int64_t px_dmm = static_cast<std::int64_t>(
@@ -176,7 +186,7 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
                                 : isqrt64(px2_dmm2));
     const std::int64_t allowed_dmm =
         10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * px_dmm;
-    return rx * rx + ry * ry <= allowed_dmm * allowed_dmm;
+    return rx * rx + ry * ry <= allowed_dmm * allowed_dmm ? 1 : -1;
   }
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
   // such a run is no painted line anyway.
@@ -184,26 +194,26 @@ bool run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t
   std::int32_t ax_mm, ay_mm, ex_mm, ey_mm;
   if (!pixel_to_ground(cam, x0 * 16 + 8, y0 * 16 + 8, p.max_ground_range_mm, &ax_mm, &ay_mm) ||
       !pixel_to_ground(cam, x1 * 16 + 8, y1 * 16 + 8, p.max_ground_range_mm, &ex_mm, &ey_mm))
-    return false;
+    return 0;
   const std::int64_t dx = static_cast<std::int64_t>(ex_mm) - ax_mm;
   const std::int64_t dy = static_cast<std::int64_t>(ey_mm) - ay_mm;
-  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim) return false;
+  if (dx > kLim || dx < -kLim || dy > kLim || dy < -kLim) return 0;
   const std::int64_t run2_mm2 = dx * dx + dy * dy;
   const std::int64_t line2_mm = static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm;
   // Most painted lines pass without the blur allowance: the third projection and the square
   // root are needed only for runs wider than two line widths.
-  if (run2_mm2 <= line2_mm * line2_mm) return true;
+  if (run2_mm2 <= line2_mm * line2_mm) return 1;
   std::int32_t fx_mm, fy_mm;
   if (!pixel_to_ground(cam, bx * 16 + 8, by * 16 + 8, p.max_ground_range_mm, &fx_mm, &fy_mm))
-    return false;
+    return 0;
   const std::int64_t bdx = static_cast<std::int64_t>(fx_mm) - ax_mm;
   const std::int64_t bdy = static_cast<std::int64_t>(fy_mm) - ay_mm;
-  if (bdx > kLim || bdx < -kLim || bdy > kLim || bdy < -kLim) return false;
+  if (bdx > kLim || bdx < -kLim || bdy > kLim || bdy < -kLim) return 0;
   // run <= 2 w + 2 px, compared squared: one square root instead of two.
   const std::int64_t px_mm =
       static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(bdx * bdx + bdy * bdy)));
   const std::int64_t allowed_mm = line2_mm + 2 * px_mm;
-  return run2_mm2 <= allowed_mm * allowed_mm;
+  return run2_mm2 <= allowed_mm * allowed_mm ? 1 : 0;
 }
 
 // The second look at a green-white-green run that is too wide along the scan line for a painted
@@ -255,9 +265,8 @@ bool walk_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t s
 bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
                              std::int32_t stride, std::int32_t tag_end, std::int32_t g_q4,
                              const RayPlane& rp, const Across& ac, std::int32_t x0,
-                             std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
-                             std::int32_t by, const LineParams& p) {
-  if (!rp.ok) return false;
+                             std::int32_t y0, std::int32_t x1, std::int32_t y1,
+                             const RunFloor& rf, const LineParams& p) {
   // The run's middle, at a pixel centre (Q16; image coordinates below 2^9).
   const std::int32_t mx = (x0 + x1) * 32768 + 32768, my = (y0 + y1) * 32768 + 32768;
   // A line crossed at a glancing angle on the floor also lies close to the scan direction in
@@ -272,11 +281,10 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
                    &cx, &cy))
     return false;
   const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-  std::int64_t ax, ay, ex, ey, gcx, gcy, gdx, gdy, bgx, bgy;
-  if (!floor_point(rp, x0, y0, lim, &ax, &ay) || !floor_point(rp, x1, y1, lim, &ex, &ey) ||
-      !floor_point(rp, cx, cy, lim, &gcx, &gcy) || !floor_point(rp, dx, dy, lim, &gdx, &gdy) ||
-      !floor_point(rp, bx, by, lim, &bgx, &bgy))
+  std::int64_t gcx, gcy, gdx, gdy;
+  if (!floor_point(rp, cx, cy, lim, &gcx, &gcy) || !floor_point(rp, dx, dy, lim, &gdx, &gdy))
     return false;
+  const std::int64_t ax = rf.ax, ay = rf.ay, ex = rf.ex, ey = rf.ey, bgx = rf.bgx, bgy = rf.bgy;
   // Chords or a footprint of 2^15 dmm (3.3 m) or more on the floor belong to no painted line
   // seen clearly enough to measure: refused, which bounds every product below. |u| < 2^15:
   // cross < 2^31 and cross^2 < 2^62; den2 < 2^33; allowed < 2^14, so allowed^2 den2 < 2^61.
@@ -911,10 +919,13 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::int32_t last_x = r.last_x, last_y = r.last_y;
       const std::uint8_t beyond = r.beyond;
       LineType type;
+      RunFloor floor;
+      int width = 0;
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
-          (run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p) ||
-           crossing_has_line_width(img, luma, stride, tag_end, r.green_y_q4, rays, across, x, y,
-                                   last_x, last_y, below_x, below_y, p))) {
+          ((width = run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p,
+                                       &floor)) == 1 ||
+           (width < 0 && crossing_has_line_width(img, luma, stride, tag_end, r.green_y_q4, rays,
+                                                 across, x, y, last_x, last_y, floor, p)))) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
