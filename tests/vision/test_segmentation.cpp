@@ -205,6 +205,52 @@ void expect_word_path_equals_separate_passes(std::uint32_t seed) {
   }
 }
 
+// The word path keeps "this row did not fit" in its run count (a count above kMaxRuns): a pool
+// that becomes exactly full at the end of a row keeps that row, and the next row, the first that
+// does not fit, is dropped whole. 64 runs a row (63 of 3 pixels, one of 19, two labels
+// alternating by Y) fill the 8,192 runs at the end of row 127.
+TEST(Segmentation, WordPathKeepsTheRowThatFillsThePoolExactly) {
+  auto cube = std::make_unique<DefaultCube>();
+  cube->fill([](std::uint32_t iy, std::uint32_t, std::uint32_t) {
+    return (iy & 1u) != 0 ? Label::kOrange : Label::kGreen;
+  });
+  constexpr int kW = 208, kH = 160, kStride = 6 * kW;
+  static_assert(kMaxRuns == 128 * 64, "row 127 ends the pool");
+  std::vector<std::uint32_t> storage(kStride * kH / 4);  // 4-aligned: the word path
+  auto* buf = reinterpret_cast<std::uint8_t*>(storage.data());
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const int run = x < 189 ? x / 3 : 63;
+      buf[y * kStride + x] = static_cast<std::uint8_t>((run & 1) != 0 ? 8 : 0);  // Y cell 1 / 0
+      buf[y * kStride + kW + x] = 128;
+      buf[y * kStride + 2 * kW + x] = 128;
+    }
+  YCbCrFrame f;
+  f.y = buf;
+  f.cr = f.y + kW;
+  f.cb = f.y + 2 * kW;
+  f.width = kW;
+  f.height = kH;
+  f.row_stride = kStride;
+  f.tag_row = false;
+  auto a = std::make_unique<LabelImage>();
+  auto b = std::make_unique<LabelImage>();
+  auto ra = std::make_unique<RunList>();
+  auto rb = std::make_unique<RunList>();
+  segment_frame(f, *cube, *a);
+  encode_runs(*a, kAllLabels, *ra);
+  AIBO_EXPECT_NO_ALLOC(segment_and_encode(f, *cube, kAllLabels, *b, *rb));
+  EXPECT_EQ(ra->count, kMaxRuns);
+  EXPECT_EQ(ra->rows_complete, 128);
+  EXPECT_TRUE(ra->truncated);
+  EXPECT_EQ(rb->count, ra->count);
+  EXPECT_EQ(rb->rows_complete, ra->rows_complete);
+  EXPECT_EQ(rb->truncated, ra->truncated);
+  EXPECT_EQ(std::memcmp(ra->runs, rb->runs, sizeof(aibo::vision::Run) * ra->count), 0);
+  EXPECT_EQ(std::memcmp(ra->row_start, rb->row_start, sizeof ra->row_start[0] * (kH + 1)), 0);
+  EXPECT_EQ(std::memcmp(a->px, b->px, sizeof a->px), 0);
+}
+
 // The word path stores four labels at once: a label image that is only 2-aligned (its alignment
 // as a type) takes the byte path and gives the same result.
 TEST(Segmentation, WordPathNeedsAnAlignedLabelImage) {

@@ -169,63 +169,118 @@ template <typename Cube>
 struct WordIndex {
   static constexpr int kY = Cube::kYBits, kCb = Cube::kCbBits, kCr = Cube::kCrBits;
   static constexpr std::uint32_t cell_mask(int bits) { return (0xffu << (8 - bits)) & 0xffu; }
+  static constexpr std::uint32_t kYEven = cell_mask(kY) * 0x00010001u;
   static constexpr std::uint32_t kCrEven = cell_mask(kCr) * 0x00010001u;
   static constexpr std::uint32_t kCbEven = cell_mask(kCb) * 0x00010001u;
-  static constexpr std::uint32_t kField = (1u << (kCb + kCr)) - 1u;
+  // A whole index fits 16 bits (e.g. 16 x 64 x 64): the pair registers carry Y too, so a lane is
+  // one extract (the Y of two pixels costs 2-3 instructions instead of 6). Otherwise (the 17-bit
+  // 32 x 64 x 64) the pair holds Cb|Cr and each lane adds its Y.
+  static constexpr bool kPacked = kY + kCb + kCr <= 16;
+  static constexpr std::uint32_t kField = (1u << (kPacked ? kY + kCb + kCr : kCb + kCr)) - 1u;
   // Cube index of the pixel in byte lane J (bits 8J..8J+7) of the three band words, given the
-  // packed Cb|Cr fields of lanes 0 and 2 (`even`) or 1 and 3 (`odd`).
+  // packed fields of lanes 0 and 2 (`even`) or 1 and 3 (`odd`).
   template <int J>
   static AIBO_VISION_ALWAYS_INLINE std::uint32_t lane(std::uint32_t yw, std::uint32_t even,
                                                       std::uint32_t odd) {
     const std::uint32_t pair = (J & 1) ? odd : even;
     const std::uint32_t field = (J & 2) ? pair >> 16 : pair & kField;
-    return shift_by<kCb + kCr - (8 - kY) - 8 * J>(yw & (cell_mask(kY) << (8 * J))) | field;
+    if constexpr (kPacked) {
+      (void)yw;
+      return field;
+    } else {
+      return shift_by<kCb + kCr - (8 - kY) - 8 * J>(yw & (cell_mask(kY) << (8 * J))) | field;
+    }
   }
-  static AIBO_VISION_ALWAYS_INLINE std::uint32_t even(std::uint32_t cbw, std::uint32_t crw) {
-    return shift_by<-(8 - kCr)>(crw & kCrEven) | shift_by<kCb + kCr - 8>(cbw & kCbEven);
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t even(std::uint32_t yw, std::uint32_t cbw,
+                                                      std::uint32_t crw) {
+    const std::uint32_t cbcr =
+        shift_by<-(8 - kCr)>(crw & kCrEven) | shift_by<kCb + kCr - 8>(cbw & kCbEven);
+    if constexpr (kPacked) {
+      return cbcr | shift_by<kCb + kCr - (8 - kY)>(yw & kYEven);
+    } else {
+      (void)yw;
+      return cbcr;
+    }
   }
-  static AIBO_VISION_ALWAYS_INLINE std::uint32_t odd(std::uint32_t cbw, std::uint32_t crw) {
-    return shift_by<-(16 - kCr)>(crw & (kCrEven << 8)) |
-           shift_by<kCb + kCr - 16>(cbw & (kCbEven << 8));
+  static AIBO_VISION_ALWAYS_INLINE std::uint32_t odd(std::uint32_t yw, std::uint32_t cbw,
+                                                     std::uint32_t crw) {
+    const std::uint32_t cbcr = shift_by<-(16 - kCr)>(crw & (kCrEven << 8)) |
+                               shift_by<kCb + kCr - 16>(cbw & (kCbEven << 8));
+    if constexpr (kPacked) {
+      return cbcr | shift_by<kCb + kCr - (8 - kY) - 8>(yw & (kYEven << 8));
+    } else {
+      (void)yw;
+      return cbcr;
+    }
   }
 };
 
-// One OPEN-R row by the word path, 16 pixels an iteration, runs detected as in
-// segment_encode_row. `y` and `o` are 4-aligned; kW is a multiple of 16 (208 = 13 x 16). Each
-// iteration (half a 32-byte line of each band) issues RM7000 `pref` for the next row's
-// three bands at the same x (one row, ~2,500 cycles, ahead), addressed from the pointer the band
-// loads use; so the caller never sends the frame's last row here (its next row is past the buffer).
+// Where the word path's `pref`s go (docs/budget.md, "Software prefetch"). The RM7000's D-cache has
+// two miss slots, and the model holds one for 188 instructions a fill (about 16 pixels of this
+// loop), so the next row's lines must be requested at most two per 188 instructions. The loop
+// steps 32 pixels (eight quads): each band crosses exactly one line boundary per 32 pixels
+// whatever the frame's alignment, and quad `quad` of the step issues that band's `pref` for the
+// next row at pixel x + `x` (x = the step's first pixel), on the pointer the band loads use.
+// With 16-pixel steps and the three `pref`s together, a row's three first lines (one a band)
+// fell in the row's first step and one of them stalled, once a row; spread over 32 pixels none
+// does, and half as many `pref`s execute. Chosen with the model's slot rule for every 4-byte
+// frame alignment (no stall; at most one line a row left to a demand miss when the row starts
+// 20..28 bytes into a line; none at the workloads' 8).
+struct WordPrefetch {
+  int quad;  // 0..7: the quad of the 32-pixel step that issues it
+  int x;     // pixels ahead of the step's first pixel (0..31)
+};
+inline constexpr WordPrefetch kPrefetchY{0, 0};
+inline constexpr WordPrefetch kPrefetchCb{2, 8};
+inline constexpr WordPrefetch kPrefetchCr{5, 24};
+
+// One OPEN-R row by the word path, runs detected as in segment_encode_row. `y` and `o` are
+// 4-aligned; kW is an odd multiple of 16 (208 = 6 x 32 + 16): the loop runs 32-pixel steps and
+// leaves from the middle of the seventh, so the half step needs no code of its own. The `pref`s
+// (WordPrefetch) fetch the next row's three bands (one row, ~2,500 cycles, ahead), addressed from
+// the pointer the band loads use; so the caller never sends the frame's last row here (its next
+// row is past the buffer).
 template <int kW, typename Cube>
 AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, const Cube& cube,
                                                         std::uint8_t* o, std::int32_t row,
                                                         LabelMask mask, RunList& out) {
-  static_assert(kW % 16 == 0, "16 pixels an iteration");
+  static_assert(kW % 32 == 16, "32-pixel steps and a last half step");
   using Ix = WordIndex<Cube>;
   constexpr std::int32_t kStride = 6 * kW;
+  // `n` once a run did not fit: every later append fails too (n >= kMaxRuns), and one register
+  // says both the count and whether the row failed.
+  constexpr std::uint32_t kRowFailed = static_cast<std::uint32_t>(kMaxRuns) + 1u;
   const std::uint32_t first = out.count;
   std::uint32_t n = first;
-  bool ok = true;
   std::int32_t start = 0;
   auto emit = [&](std::uint32_t l, std::int32_t end) AIBO_VISION_LAMBDA_INLINE {
-    if (!append_run(out, n, mask, l, start, end, row)) ok = false;
+    if (!append_run(out, n, mask, l, start, end, row)) n = kRowFailed;
   };
   const std::uint8_t* p = y;
   std::uint8_t* q = o;
-  const std::uint8_t* const end = y + kW;
   // The row's first label, as segment_encode_row starts; `run4` = it in all four bytes: a quad
   // whose four labels equal the running label is one compare.
   std::uint32_t prev = label_index(cube.lookup(y[0], y[2 * kW], y[kW]));
   std::uint32_t run4 = prev * 0x01010101u;
-  // Four pixels from one word of each band: labels stored as one word, label changes end runs.
-  auto quad = [&](const std::uint8_t* b, std::uint8_t* wb, std::int32_t x0)
-                  AIBO_VISION_LAMBDA_INLINE {
-    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(b, 4));
-    std::uint8_t* w = static_cast<std::uint8_t*>(__builtin_assume_aligned(wb, 4));
+  // Quad K of the step at p / q: four pixels from one word of each band, labels stored as one
+  // word, label changes end runs; first the `pref`s quad K issues.
+  auto quad = [&](auto k) AIBO_VISION_LAMBDA_INLINE {
+    constexpr int K = decltype(k)::value;
+    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(p, 4));
+    std::uint8_t* w = static_cast<std::uint8_t*>(__builtin_assume_aligned(q, 4)) + 4 * K;
+    if constexpr (K == kPrefetchY.quad) __builtin_prefetch(a + kStride + kPrefetchY.x, 0, 1);
+    if constexpr (K == kPrefetchCr.quad) {
+      __builtin_prefetch(a + kStride + kW + kPrefetchCr.x, 0, 1);
+    }
+    if constexpr (K == kPrefetchCb.quad) {
+      __builtin_prefetch(a + kStride + 2 * kW + kPrefetchCb.x, 0, 1);
+    }
+    a += 4 * K;
     std::uint32_t yw, crw, cbw;
     std::memcpy(&yw, a, 4);
     std::memcpy(&crw, a + kW, 4);
     std::memcpy(&cbw, a + 2 * kW, 4);
-    const std::uint32_t ev = Ix::even(cbw, crw), od = Ix::odd(cbw, crw);
+    const std::uint32_t ev = Ix::even(yw, cbw, crw), od = Ix::odd(yw, cbw, crw);
     // Lane j of the words and of the label word is pixel j (little-endian) or 3 - j (big-endian).
     const std::uint32_t m0 = label_index(cube.at_index(Ix::template lane<0>(yw, ev, od)));
     const std::uint32_t m1 = label_index(cube.at_index(Ix::template lane<1>(yw, ev, od)));
@@ -234,6 +289,7 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, c
     const std::uint32_t labels4 = m0 | (m1 << 8) | (m2 << 16) | (m3 << 24);
     std::memcpy(w, &labels4, 4);
     if (__builtin_expect(labels4 == run4, 1)) return;
+    const std::int32_t x0 = static_cast<std::int32_t>(a - y);
     const std::uint32_t l0 = kBigEndian ? m3 : m0, l1 = kBigEndian ? m2 : m1;
     const std::uint32_t l2 = kBigEndian ? m1 : m2, l3 = kBigEndian ? m0 : m3;
     if (l0 != prev) {
@@ -255,21 +311,22 @@ AIBO_VISION_ALWAYS_INLINE bool segment_encode_row_words(const std::uint8_t* y, c
     prev = l3;
     run4 = l3 * 0x01010101u;
   };
-  do {
-    const std::uint8_t* a = static_cast<const std::uint8_t*>(__builtin_assume_aligned(p, 4));
-    __builtin_prefetch(a + kStride, 0, 1);
-    __builtin_prefetch(a + kStride + kW, 0, 1);
-    __builtin_prefetch(a + kStride + 2 * kW, 0, 1);
-    const std::int32_t x0 = static_cast<std::int32_t>(a - y);
-    quad(a, q, x0);
-    quad(a + 4, q + 4, x0 + 4);
-    quad(a + 8, q + 8, x0 + 8);
-    quad(a + 12, q + 12, x0 + 12);
-    p += 16;
-    q += 16;
-  } while (p != end);
+  const std::uint8_t* const last_half = y + (kW - 16);
+  for (;;) {
+    quad(std::integral_constant<int, 0>{});
+    quad(std::integral_constant<int, 1>{});
+    quad(std::integral_constant<int, 2>{});
+    quad(std::integral_constant<int, 3>{});
+    if (p == last_half) break;
+    quad(std::integral_constant<int, 4>{});
+    quad(std::integral_constant<int, 5>{});
+    quad(std::integral_constant<int, 6>{});
+    quad(std::integral_constant<int, 7>{});
+    p += 32;
+    q += 32;
+  }
   emit(prev, kW);
-  if (!ok) {
+  if (n > static_cast<std::uint32_t>(kMaxRuns)) {
     out.count = static_cast<std::uint16_t>(first);
     return false;
   }
