@@ -388,6 +388,7 @@ TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
     return n;
   };
   LineParams p;
+  p.further_scan_every = 1;  // every scan line goes on
   for (std::int32_t edges = 1; edges <= kMaxEdgesPerScan; ++edges) {
     p.max_edges_per_scan = edges;
     LineStatus st;
@@ -414,6 +415,13 @@ TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
       EXPECT_NEAR(out->lines[2].mean_y_q4 / 16.0, 51.5, 1.0) << edges;
     }
   }
+  // The default: every second scan line goes on past the nearer line, so the line behind is
+  // found with about half the points.
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_EQ(count(LineType::kFieldLine), 2);
+  EXPECT_EQ(count(LineType::kBorder), 0);
+  EXPECT_NEAR(out->lines[1].mean_y_q4 / 16.0, 81, 1.0);
+  EXPECT_NEAR(out->lines[1].points, (out->lines[0].points + 1) / 2, 1);
   // A wall face (no carpet beyond) in front of the second line: the border ends every scan.
   for (int y = 95; y < 110; ++y)
     for (int x = 0; x < 208; ++x) img->px[y][x] = label_index(Label::kWhite);
@@ -427,6 +435,12 @@ TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
     p.max_edges_per_scan = bad_edges;
     EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kBadParams) << bad_edges;
   }
+  LineParams bad_every;
+  bad_every.further_scan_every = 0;
+  EXPECT_EQ(detect_lines(*img, cam, hz, bad_every, *out), LineStatus::kBadParams);
+  LineParams bad_points;
+  bad_points.min_intersection_points = -1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, bad_points, *out), LineStatus::kBadParams);
 }
 
 TEST(Lines, EdgePointOverflowIsFlaggedAndDropsTheExtra) {

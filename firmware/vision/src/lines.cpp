@@ -106,7 +106,14 @@ bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_
                  std::int64_t* gx, std::int64_t* gy) {
   const std::int64_t a = -static_cast<std::int64_t>(ray_at(rp, 2, x, y));
   if (a <= 0) return false;
-  const std::int64_t t = (rp.pos_z << 20) / a;
+  // A camera below 2^12 dmm (409 mm: the ERS-7's is at most ~300 mm) keeps pos_z << 20 in 32
+  // bits, and a < 2^22: the same quotient by one 32-bit division (the 64-bit one is a library
+  // call on the 32-bit CPU, ~100 instructions).
+  const std::int64_t t =
+      rp.pos_z < (1 << 12)
+          ? static_cast<std::int64_t>(static_cast<std::uint32_t>(rp.pos_z << 20) /
+                                      static_cast<std::uint32_t>(a))
+          : (rp.pos_z << 20) / a;
   const auto scaled = [t](std::int64_t d) {
     const std::int64_t v = d * t;
     return v < 0 ? -((-v) >> 20) : v >> 20;
@@ -685,7 +692,16 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
     sx += xs[i];
     sy += ys[i];
   }
-  const std::int64_t mx = div_round(sx, n), my = div_round(sy, n);
+  // div_round by n, in 32 bits when the sum fits (always for image coordinates: |sum| < 2^21),
+  // which is one divu instead of a 64-bit library division on the 32-bit CPU.
+  const auto mean_of = [n](std::int64_t sum) {
+    if (sum >= (static_cast<std::int64_t>(1) << 30) || sum <= -(static_cast<std::int64_t>(1) << 30))
+      return div_round(sum, n);
+    const std::int32_t s32 = static_cast<std::int32_t>(sum);
+    const std::int32_t q = ((s32 < 0 ? -s32 : s32) + n / 2) / n;
+    return static_cast<std::int64_t>(s32 < 0 ? -q : q);
+  };
+  const std::int64_t mx = mean_of(sx), my = mean_of(sy);
   // Second moments of the centred points (Q8); |dx| < 2^13, n <= 136: sums below 2^35.
   std::int64_t sxx = 0, syy = 0, sxy = 0;
   for (std::int32_t i = 0; i < n; ++i) {
@@ -709,14 +725,22 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
   while (((d < 0 ? -d : d) >> shift) > (static_cast<std::int64_t>(1) << 30) ||
          ((sxy < 0 ? -sxy : sxy) >> shift) > (static_cast<std::int64_t>(1) << 30))
     ++shift;
-  const std::int64_t ds = d / (static_cast<std::int64_t>(1) << shift);
-  const std::int64_t ss = sxy / (static_cast<std::int64_t>(1) << shift);
+  // Division by 2^shift truncating towards zero, as shifts of the magnitude (no library call).
+  const auto down = [shift](std::int64_t v) { return v < 0 ? -((-v) >> shift) : v >> shift; };
+  const std::int64_t ds = down(d);
+  const std::int64_t ss = down(sxy);
   const std::int64_t root =
       static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(ds * ds + 4 * ss * ss)))
       << shift;
   std::int64_t lmin = (sxx + syy - root) / 2;
   if (lmin < 0) lmin = 0;
-  out->residual_q4 = static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(lmin / n)));
+  const std::uint64_t per_point =
+      lmin <= 0xffffffff ? static_cast<std::uint64_t>(static_cast<std::uint32_t>(lmin) /
+                                                      static_cast<std::uint32_t>(n))
+                         : static_cast<std::uint64_t>(lmin / n);
+  out->residual_q4 = static_cast<std::int32_t>(
+      per_point <= 0xffffffffu ? fx::isqrt32(static_cast<std::uint32_t>(per_point))
+                               : isqrt64(per_point));
   // End points: extreme projections onto the direction.
   std::int64_t tmin = 0, tmax = 0;
   for (std::int32_t i = 0; i < n; ++i) {
@@ -793,7 +817,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
-      p.intersection_on_px > p.intersection_reach_px || p.line_width_factor < 1 ||
+      p.intersection_on_px > p.intersection_reach_px || p.further_scan_every < 1 ||
+      p.min_intersection_points < 0 ||
+      p.further_scan_every > kMaxScanLines || p.line_width_factor < 1 ||
       p.line_width_factor > kMaxLineWidthFactor || p.min_ground_intersection_angle_urad < 0 ||
       p.min_ground_intersection_angle_urad > kHalfPiMicroRad)
     return LineStatus::kBadParams;
@@ -884,6 +910,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     }
     Walk wk{fx, fy, step_x_q16, step_y_q16, total};
     std::int32_t accepted = 0;    // edges this scan line has accepted
+    // Past the first edge only every further_scan_every-th scan line goes on: the lines behind
+    // the nearest are farther, so the wider spacing still crosses them often enough.
+    const std::int32_t edges_here = scan % p.further_scan_every == 0 ? p.max_edges_per_scan : 1;
     // Filter: edges of interest lie on the floor, below the horizon. false: no room left.
     const auto push_edge = [&](std::int32_t ex, std::int32_t ey, LineType type) {
       if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) return true;
@@ -904,7 +933,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       Walk after;
       if (cut_line_at_start(img, rays, across, wk, p, &cut_x_q4, &cut_y_q4, &after)) {
         if (!push_edge(cut_x_q4, cut_y_q4, LineType::kFieldLine)) continue;
-        if (++accepted >= p.max_edges_per_scan) continue;
+        if (++accepted >= edges_here) continue;
         wk = after;
       }
     }
@@ -945,7 +974,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       // The paper's rule (III-B, max_edges_per_scan 1): the first edge ends the scan line. With
       // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
       // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
-      if (type == LineType::kBorder || ++accepted >= p.max_edges_per_scan) break;
+      if (type == LineType::kBorder || ++accepted >= edges_here) break;
     }
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);
@@ -1115,6 +1144,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     for (int b = a + 1; b < out.line_count; ++b) {
       const FieldLine& la = out.lines[a];
       const FieldLine& lb = out.lines[b];
+      // Short pieces (chords of the centre circle, a few scan lines of a line behind another)
+      // give their direction too loosely to cross them.
+      if (la.points < p.min_intersection_points || lb.points < p.min_intersection_points) continue;
       // cross = sin of the angle between them (Q14).
       const std::int64_t cross = (static_cast<std::int64_t>(la.dir_x_q14) * lb.dir_y_q14 -
                                   static_cast<std::int64_t>(la.dir_y_q14) * lb.dir_x_q14) /

@@ -3,8 +3,9 @@
 // Scan lines 4 px apart (scan_spacing_px), perpendicular to the horizon so that they stay vertical
 // in the world when the camera rolls, are walked from the bottom of the image upwards: each is
 // clipped to the image analytically and stepped one pixel at a time along its major axis in
-// 32-bit Q16, and the search ends just past the horizon. Each stops at its first accepted edge
-// (the paper's rule; max_edges_per_scan lets it go on past field lines, never past the border):
+// 32-bit Q16, and the search ends just past the horizon. The paper's rule stops each at its first
+// accepted edge; by default every second scan line goes on past a field line to one more edge
+// (max_edges_per_scan 2, further_scan_every 2; 1 restores the paper's rule), never past the border:
 // green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
 // than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
 // cube labels green), then green again is a field line when the run, projected onto the floor, is
@@ -81,8 +82,13 @@ struct LineParams {
   // Edges a scan line may accept, 1..kMaxEdgesPerScan. 1 is the paper's rule (III-B): the scan
   // ends at its first edge. With more, a scan line goes on upwards after a field line (a
   // green-white-green run with carpet beyond it) to find the lines behind it; the border always
-  // ends the scan.
-  std::int32_t max_edges_per_scan = 1;
+  // ends the scan. Default 2 (every second scan line, further_scan_every): measured against the
+  // paper's rule in docs/evaluation.md ("Lines, session 3"), within the 3 ms pipeline budget.
+  std::int32_t max_edges_per_scan = 2;
+  // With max_edges_per_scan > 1, only every further_scan_every-th scan line goes on past its
+  // first edge (1: all of them; 2, the default, halves the cost of the second edge: the lines
+  // behind are farther, and chains bridge max_scan_gap = 2 scan lines).
+  std::int32_t further_scan_every = 2;
   std::int32_t min_green_px = 2;
   // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
   std::int32_t max_line_width_px = 64;
@@ -112,6 +118,8 @@ struct LineParams {
   // pixel centres stray by at most about a pixel); a chain with one is split or dropped.
   std::int32_t max_point_offset_q4 = 32;              // 2 px
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
+  // Both lines of an intersection hold at least this many edge points.
+  std::int32_t min_intersection_points = 6;
   // Both lines on the floor: the angle between their floor directions (the field's lines meet at
   // right angles there; the centre circle's chords at the small angle the arc turns by).
   std::int32_t min_ground_intersection_angle_urad = 1047198;  // 60 degrees
