@@ -9,19 +9,25 @@
 // green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
 // than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
 // cube labels green), then green again is a field line when the run, projected onto the floor, is
-// about as wide as a painted line (line_width_mm; a wall's face projects many times wider), and
-// otherwise the border; green then white with no green beyond (a white run of at least
-// min_border_white_px, then any other colour or the image end) is the border. A field line's edge
-// point is its run's middle, a border's the floor's last pixel. Heuristic filters: at least
+// about as wide as a painted line (line_width_mm; a wall's face projects many times wider) - or,
+// measured a second time across along the horizon, the two chords give a strip that narrow (a
+// line crossed at a glancing angle) -, and otherwise the border; green then white with no green
+// beyond (a white run of at least min_border_white_px, then any other colour or the image end) is
+// the border. A scan line that starts on paint (a line running off the image) is measured across
+// through its cut run. A field line's edge point is its run's middle (a cut run's: the middle of
+// the chord across), a border's the floor's last pixel. Heuristic filters: at least
 // min_green_px green before the white, and the edge point below the horizon (lines are on the
 // floor). Edge points of neighbouring scan lines are chained when they continue a straight line
-// within join_tolerance_q4; chains of at least min_line_points are fitted by least squares
+// within join_tolerance_q4 (or, for steep chains, within it of the chain's direction); chains of
+// at least min_line_points are fitted by least squares
 // (orthogonal fit: the principal axis of the points' covariance) and kept when the RMS residual is
 // below max_residual_q4 and no point is farther than max_point_offset_q4; a chain that fails is
 // split at its point farthest from its chord (a corner) and the parts are fitted again. Pairs of
-// lines meeting at more than min_intersection_angle, inside the image (plus a margin) and within
-// intersection_reach_px of both segments give intersections. Lines and intersections are reported
-// in image coordinates and, through the camera pose, on the floor relative to the robot.
+// lines of at least min_intersection_points meeting at more than min_intersection_angle in the
+// image and min_ground_intersection_angle on the floor, inside the image (plus a margin), within
+// intersection_reach_px of both segments and intersection_on_px of one give intersections. Lines
+// and intersections are reported in image coordinates and, through the camera pose, on the floor
+// relative to the robot.
 // Capacities: kMaxScanLines covers the image diagonal at 4 px; kMaxChains, kMaxLines,
 // kMaxIntersections, kMaxSplitRanges below. Overflow of any of them is flagged in LineResult and
 // drops the extra. Memory: the result below (~2.8 KB) plus ~6 KB of stack (chains, fit buffers).
