@@ -269,6 +269,18 @@ bool walk_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t s
   return false;
 }
 
+// The chord across through (mx, my) (Q16): walked both ways (walk_across); true when both ends
+// lie on carpet inside the image, with (*cx, *cy) and (*dx, *dy) its last paint pixels.
+bool chord_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
+                  std::int32_t tag_end, std::int32_t g_q4, const LineParams& p, const Across& ac,
+                  std::int32_t mx, std::int32_t my, std::int32_t max_px, std::int32_t* cx,
+                  std::int32_t* cy, std::int32_t* dx, std::int32_t* dy) {
+  return walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y, max_px,
+                     dx, dy) &&
+         walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y, max_px,
+                     cx, cy);
+}
+
 bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
                              std::int32_t stride, std::int32_t tag_end, std::int32_t g_q4,
                              const RayPlane& rp, const Across& ac, std::int32_t x0,
@@ -282,10 +294,7 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
   const std::int32_t run_px = (x1 > x0 ? x1 - x0 : x0 - x1) + (y1 > y0 ? y1 - y0 : y0 - y1) + 1;
   const std::int32_t reach = 2 * run_px < p.max_line_width_px ? 2 * run_px : p.max_line_width_px;
   std::int32_t cx, cy, dx, dy;
-  if (!walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y, reach,
-                   &dx, &dy) ||
-      !walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y, reach,
-                   &cx, &cy))
+  if (!chord_across(img, luma, stride, tag_end, g_q4, p, ac, mx, my, reach, &cx, &cy, &dx, &dy))
     return false;
   const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
   std::int64_t gcx, gcy, gdx, gdy;
@@ -416,10 +425,8 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   const std::int32_t x0 = start.fx >> 16, y0 = start.fy >> 16;
   const std::int32_t mx = (x0 + r.last_x) * 32768 + 32768, my = (y0 + r.last_y) * 32768 + 32768;
   std::int32_t cx, cy, dx, dy;
-  if (!walk_across(img, nullptr, 0, 0, 0, p, mx, my, ac.step_x, ac.step_y, p.max_line_width_px,
-                   &dx, &dy) ||
-      !walk_across(img, nullptr, 0, 0, 0, p, mx, my, -ac.step_x, -ac.step_y,
-                   p.max_line_width_px, &cx, &cy))
+  if (!chord_across(img, nullptr, 0, 0, 0, p, ac, mx, my, p.max_line_width_px, &cx, &cy, &dx,
+                    &dy))
     return false;
   // The chord's ends and, for the footprint, the green pixel beyond its far end.
   const std::int32_t fx = ((dx * 65536 + 32768) + ac.step_x) >> 16;
