@@ -190,16 +190,18 @@ add_test(NAME budget_vision_gate_frame_cap
 # KNOWN FAILURES, registered as expected to fail (WILL_FAIL, label "budget-known-fail"): the
 # baseline pipeline as committed does not meet the 1.5 ms and 3 ms gates (docs/budget.md, "Where
 # the time goes", lists what firmware/vision has to change). These tests FAIL as soon as the
-# pipeline meets a gate: then delete the WILL_FAIL line and the gate is a real one.
+# pipeline meets a gate: then delete the WILL_FAIL line and the gate is a real one. They are
+# measured on the real frames: without ../shared (synthetic stand-ins, far cleaner: the whole
+# pipeline fits 3 ms there) they are skipped (REAL_ONLY).
 add_test(NAME budget_vision_gate_seg_runs_regions_KNOWN_FAIL
   COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-seg-runs-regions
-          "-DREPORT_ARGS=${gate_seg_runs_regions}|--min-frames|5" -P ${run_script})
+          -DREAL_ONLY=ON "-DREPORT_ARGS=${gate_seg_runs_regions}|--min-frames|5" -P ${run_script})
 add_test(NAME budget_vision_gate_baseline_KNOWN_FAIL
   COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-baseline
-          "-DREPORT_ARGS=${gate_baseline}|--min-frames|5" -P ${run_script})
+          -DREAL_ONLY=ON "-DREPORT_ARGS=${gate_baseline}|--min-frames|5" -P ${run_script})
 set_tests_properties(budget_vision_gate_seg_runs_regions_KNOWN_FAIL
                      budget_vision_gate_baseline_KNOWN_FAIL PROPERTIES WILL_FAIL TRUE
-                     FIXTURES_REQUIRED budget_vision_counts
+                     FIXTURES_REQUIRED budget_vision_counts SKIP_REGULAR_EXPRESSION "BUDGET-SKIP"
                      LABELS "${AIBO_TARGET};budget;budget-known-fail")
 add_test(NAME budget_vision_gate_rejects_overrun
   COMMAND ${CMAKE_COMMAND} ${vision_common_args} -DMODE=gates -DSUFFIX=-overrun

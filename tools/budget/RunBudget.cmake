@@ -4,7 +4,8 @@
 #                or synthetic frames when the PNGs are absent), qemu -plugin -> counts, counts
 #                per function (funcs.txt) and the workload's per-frame stats,
 #                static memory (cmake/SizeReport.cmake), then the report without gates;
-#   MODE=gates   the report again with the gates (REPORT_ARGS); fails when a gate fails;
+#   MODE=gates   the report again with the gates (REPORT_ARGS); fails when a gate fails; with
+#                -DREAL_ONLY=ON prints BUDGET-SKIP on synthetic frames instead;
 #   MODE=calibrate  the calibration check (CALIBRATE); prints BUDGET-SKIP on synthetic frames.
 # Inputs: -DMODE -DOUT=<dir> -DTOOL=<aibo_budget> and for run: -DQEMU=<qemu-user> -DPLUGIN=<.so>
 #   -DNM=<target nm> -DBINARY=<workload> -DRULES=<rules> -DPNGS=<a.png|b.png|...> -DTABLE=<tm>
@@ -145,6 +146,12 @@ string(STRIP "${source}" source)
 if(MODE STREQUAL "run")
   list(APPEND report_args --md "${OUT}/budget-report.md" --json "${OUT}/budget-report.json")
 elseif(MODE STREQUAL "gates")
+  # -DREAL_ONLY=ON: a gate about the real frames (a known failure measured on them) says nothing
+  # on the synthetic stand-ins, which are far cleaner: skipped there.
+  if(REAL_ONLY AND NOT source STREQUAL "real")
+    message("BUDGET-SKIP: the real ERS-7 frames (../shared/data/real) are absent")
+    return()
+  endif()
   string(REPLACE "|" ";" extra "${REPORT_ARGS}")
   list(APPEND report_args --md "${OUT}/budget-gates${SUFFIX}.md"
        --json "${OUT}/budget-gates${SUFFIX}.json" ${extra})
