@@ -220,6 +220,8 @@ bool train_cube(const std::vector<SimFrame>& frames, v::TrainSpace space, Traine
 
 v::VisionParams params_for(const World& w) {
   v::VisionParams p;
+  // The world model says whether there is a field: no painted lines (the corridors), no line stage.
+  p.lines.enabled = !w.lines.segments.empty();
   // Measurement knob (docs/evaluation.md, Lines): the edges a scan line may accept.
   if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES")) p.lines.max_edges_per_scan = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_WIDTH_FACTOR")) p.lines.line_width_factor = std::atoi(e);

@@ -134,6 +134,32 @@ TEST(Lines, FindsAFieldLineAndTheBorder) {
   EXPECT_NEAR(out->lines[0].mean_y_q4 / 16.0, 51.5, 1.0);
 }
 
+TEST(Lines, DisabledStageReportsNothingAndStillChecksItsInputs) {
+  // A world without a painted field (the corridors): the same view with the stage left out.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x)
+    for (int t = 0; t < 4; ++t) img->px[110 + t][x] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_GE(out->line_count, 1);  // enabled: the line is there
+  LineParams off;
+  off.enabled = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kOk);
+  EXPECT_EQ(out->edge_count, 0);
+  EXPECT_EQ(out->scan_lines, 0);
+  EXPECT_EQ(out->line_count, 0);
+  EXPECT_EQ(out->intersection_count, 0);
+  EXPECT_FALSE(out->chains_truncated || out->lines_truncated || out->edges_truncated);
+  // Bad parameters and a bad frame are still refused.
+  off.scan_spacing_px = 1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kBadParams);
+  off.scan_spacing_px = 4;
+  img->width = 0;
+  EXPECT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kBadFrame);
+}
+
 // Paints white every pixel whose floor point lies within half_width_mm of the floor segment
 // (ax, ay)-(bx, by) (mm, ground frame): a painted line as the camera sees it.
 void paint_floor_segment(LabelImage* img, const CameraFrame& cam, double ax, double ay, double bx,

@@ -835,6 +835,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   if (yuv != nullptr && (yuv->y == nullptr || yuv->width != w || yuv->height != h ||
                          yuv->row_stride < w))
     return LineStatus::kBadFrame;
+  if (!p.enabled) return LineStatus::kOk;  // no field in this world: nothing to look for
   const std::uint8_t* const luma = yuv != nullptr ? yuv->y : nullptr;
   const std::int32_t stride = yuv != nullptr ? yuv->row_stride : 0;
   // Tag bytes (the first kTagPixels of the last row) are no luminance.

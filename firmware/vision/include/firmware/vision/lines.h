@@ -84,6 +84,11 @@ inline constexpr std::int32_t kMaxIntersectionReachPx = 4096;
 enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
 struct LineParams {
+  // false: the robot's world has no painted field (a corridor, the paper's section IV setting
+  // outside the lab), so the stage is left out: detect_lines checks its inputs as always and
+  // returns an empty LineResult (no scan line walked). Field lines are what the detector assumes
+  // (green-white-green), and anything it finds elsewhere is a false positive by construction.
+  bool enabled = true;
   std::int32_t scan_spacing_px = 4;
   // Edges a scan line may accept, 1..kMaxEdgesPerScan. 1 is the paper's rule (III-B): the scan
   // ends at its first edge. With more, a scan line goes on upwards after a field line (a
