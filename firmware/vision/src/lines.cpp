@@ -799,6 +799,169 @@ void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_
   if (b < *hi) *hi = b;
 }
 
+// Chains the edge points out.edges[begin, end) of one family of scan lines (in scan order), walked
+// along (ux, uy) (Q14): each point joins the open chain it continues best, or starts one.
+void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int32_t ux,
+                 std::int32_t uy, const LineParams& p, Chains& ch) {
+  ch.n = 0;
+  for (std::int32_t i = begin; i < end; ++i) {
+    const EdgePoint& e = out.edges[i];
+    int best = -1;
+    std::int32_t best_err = 0;
+    // Q4 coordinates below 2^13, scan gaps below 2^8, Q14 directions: every product below 2^28.
+    for (int k = 0; k < ch.n; ++k) {
+      Chain& c = ch.c[k];
+      const EdgePoint& last = out.edges[c.last];
+      // gap >= 1: a scan line's edges belong to different lines.
+      if (c.type != e.type || e.scan == last.scan || e.scan - last.scan > p.max_scan_gap) continue;
+      const std::int32_t gap = e.scan - last.scan;
+      std::int32_t err;
+      if (c.prev >= 0) {
+        // Predict along the chain's last step, scaled by the scan-line gap.
+        const EdgePoint& pv = out.edges[c.prev];
+        const std::int32_t steps = last.scan - pv.scan;
+        const std::int32_t px = steps == gap ? last.x_q4 - pv.x_q4
+                                             : div_round32((last.x_q4 - pv.x_q4) * gap, steps);
+        const std::int32_t py = steps == gap ? last.y_q4 - pv.y_q4
+                                             : div_round32((last.y_q4 - pv.y_q4) * gap, steps);
+        const std::int32_t dx = e.x_q4 - last.x_q4 - px;
+        const std::int32_t dy = e.y_q4 - last.y_q4 - py;
+        err = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
+        if (err > p.join_tolerance_q4) {
+          // A steep chain (a line running nearly along the scan lines) steps far along the scan
+          // direction from one scan line to the next, and where its edge point sits along it
+          // (the middle of a long run) varies by pixels: off the prediction but on the line. Such
+          // a point joins when it lies within the tolerance of the chain's direction and its
+          // step is half to one and a half predicted steps. Q4 steps below 2^13: the products
+          // below 2^27, their squares below 2^54.
+          const std::int64_t ax = e.x_q4 - last.x_q4, ay = e.y_q4 - last.y_q4;
+          const std::int64_t cross = ax * py - ay * px;
+          const std::int64_t len2 = static_cast<std::int64_t>(px) * px + static_cast<std::int64_t>(py) * py;
+          const std::int64_t dot = ax * px + ay * py;
+          const std::int64_t tol = p.join_tolerance_q4;
+          if (cross * cross > tol * tol * len2 || 2 * dot < len2 || 2 * dot > 3 * len2) continue;
+        }
+      } else {
+        // A single point fixes no direction: accept slopes up to 3 (rise per scan spacing).
+        const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
+        const std::int32_t along = (dx * ux + dy * uy) / kOneQ14;
+        err = along < 0 ? -along : along;
+        if (err > 3 * p.scan_spacing_px * 16 * gap + p.join_tolerance_q4) continue;
+      }
+      if (best < 0 || err < best_err) {
+        best = k;
+        best_err = err;
+      }
+    }
+    if (best >= 0) {
+      Chain& c = ch.c[best];
+      c.prev = c.last;
+      c.last = static_cast<std::int16_t>(i);
+      c.members[c.count++] = static_cast<std::int16_t>(i);
+    } else {
+      // A new chain: a free slot, else one that has ended too short to be fitted (no edge point
+      // within max_scan_gap scan lines can extend it any more), else none.
+      int slot = ch.n < kMaxChains ? ch.n++ : -1;
+      for (int k = 0; slot < 0 && k < ch.n; ++k)
+        if (ch.c[k].count < p.min_line_points &&
+            e.scan - out.edges[ch.c[k].last].scan > p.max_scan_gap)
+          slot = k;
+      if (slot < 0) {
+        out.chains_truncated = true;
+        continue;
+      }
+      Chain& c = ch.c[slot];
+      c.first = c.last = static_cast<std::int16_t>(i);
+      c.prev = -1;
+      c.count = 1;
+      c.type = e.type;
+      c.members[0] = static_cast<std::int16_t>(i);
+    }
+  }
+}
+
+// Fits each chain of at least min_line_points and appends the lines that keep() accepts.
+template <typename Keep>
+void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, LineResult& out,
+                Keep keep) {
+  // Fit each long enough chain. A chain that turns a corner (two lines meeting at a small angle
+  // in the image, which the join tolerance lets through) fits badly: it is split at the member
+  // farthest from the chord between its ends and each part is fitted again (split-and-fit).
+  for (int k = 0; k < ch.n; ++k) {
+    const Chain& c = ch.c[k];
+    if (c.count < p.min_line_points) continue;
+    struct Range {
+      std::int16_t first, last;  // member indices, inclusive
+    };
+    Range stack[kMaxSplitRanges];
+    int depth = 0;
+    stack[depth++] = Range{0, static_cast<std::int16_t>(c.count - 1)};
+    while (depth > 0) {
+      const Range r = stack[--depth];
+      const int n = r.last - r.first + 1;
+      if (n < p.min_line_points) continue;
+      std::int32_t xs[kMaxScanLines], ys[kMaxScanLines];
+      for (int m = 0; m < n; ++m) {
+        xs[m] = out.edges[c.members[r.first + m]].x_q4;
+        ys[m] = out.edges[c.members[r.first + m]].y_q4;
+      }
+      FieldLine fl{};
+      const bool fitted = fit_line(xs, ys, n, &fl);
+      // The farthest point from the fitted line (Q4): one stray edge point (a blob, the start of
+      // another line) can pull a short chain's fit while its RMS stays small.
+      std::int32_t worst_q4 = 0;
+      if (fitted) {
+        for (int m = 0; m < n; ++m) {
+          // |dx|, |dy| < 2^13 (Q4), directions Q14: the sum stays below 2^28.
+          std::int32_t d = ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
+                            (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) / kOneQ14;
+          if (d < 0) d = -d;
+          if (d > worst_q4) worst_q4 = d;
+        }
+      }
+      if (!fitted || fl.residual_q4 > p.max_residual_q4 || worst_q4 > p.max_point_offset_q4) {
+        if (!fitted || n < 2 * p.min_line_points - 1) continue;
+        // Q4 coordinates below 2^13: the cross products stay below 2^28.
+        const std::int32_t ax = xs[0], ay = ys[0];
+        const std::int32_t bx = xs[n - 1] - ax, by = ys[n - 1] - ay;
+        int split = -1;
+        std::int32_t far = -1;
+        for (int m = 1; m < n - 1; ++m) {
+          std::int32_t cr = (xs[m] - ax) * by - (ys[m] - ay) * bx;
+          if (cr < 0) cr = -cr;
+          if (cr > far) {
+            far = cr;
+            split = m;
+          }
+        }
+        if (split < 0) continue;
+        if (depth + 2 > kMaxSplitRanges) {
+          out.lines_truncated = true;
+          continue;
+        }
+        // The corner point is dropped: it may lie on either line (or between them, blurred),
+        // and on the wrong one it stretches that line past the corner. The later part is pushed
+        // first so that lines come out in scan order.
+        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split + 1), r.last};
+        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split - 1)};
+        continue;
+      }
+      if (!keep(fl)) continue;
+      if (out.line_count >= kMaxLines) {
+        out.lines_truncated = true;
+        continue;
+      }
+      fl.type = c.type;
+      fl.on_ground = pixel_to_ground(cam, fl.x0_q4, fl.y0_q4, p.max_ground_range_mm,
+                                     &fl.ground_x0_mm, &fl.ground_y0_mm) &&
+                     pixel_to_ground(cam, fl.x1_q4, fl.y1_q4, p.max_ground_range_mm,
+                                     &fl.ground_x1_mm, &fl.ground_y1_mm);
+      if (!fl.on_ground) fl.ground_x0_mm = fl.ground_y0_mm = fl.ground_x1_mm = fl.ground_y1_mm = 0;
+      out.lines[out.line_count++] = fl;
+    }
+  }
+}
+
 }  // namespace
 
 LineStatus detect_lines(const LabelImage& img, const CameraFrame& cam, const Horizon& hz,
@@ -987,159 +1150,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);
 
-  // Chain edge points of neighbouring scan lines that continue a straight line.
+  // Chain edge points of neighbouring scan lines that continue a straight line, and fit them.
   Chains ch;
-  ch.n = 0;
-  for (std::int32_t i = 0; i < out.edge_count; ++i) {
-    const EdgePoint& e = out.edges[i];
-    int best = -1;
-    std::int32_t best_err = 0;
-    // Q4 coordinates below 2^13, scan gaps below 2^8, Q14 directions: every product below 2^28.
-    for (int k = 0; k < ch.n; ++k) {
-      Chain& c = ch.c[k];
-      const EdgePoint& last = out.edges[c.last];
-      // gap >= 1: a scan line's edges belong to different lines.
-      if (c.type != e.type || e.scan == last.scan || e.scan - last.scan > p.max_scan_gap) continue;
-      const std::int32_t gap = e.scan - last.scan;
-      std::int32_t err;
-      if (c.prev >= 0) {
-        // Predict along the chain's last step, scaled by the scan-line gap.
-        const EdgePoint& pv = out.edges[c.prev];
-        const std::int32_t steps = last.scan - pv.scan;
-        const std::int32_t px = steps == gap ? last.x_q4 - pv.x_q4
-                                             : div_round32((last.x_q4 - pv.x_q4) * gap, steps);
-        const std::int32_t py = steps == gap ? last.y_q4 - pv.y_q4
-                                             : div_round32((last.y_q4 - pv.y_q4) * gap, steps);
-        const std::int32_t dx = e.x_q4 - last.x_q4 - px;
-        const std::int32_t dy = e.y_q4 - last.y_q4 - py;
-        err = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
-        if (err > p.join_tolerance_q4) {
-          // A steep chain (a line running nearly along the scan lines) steps far along the scan
-          // direction from one scan line to the next, and where its edge point sits along it
-          // (the middle of a long run) varies by pixels: off the prediction but on the line. Such
-          // a point joins when it lies within the tolerance of the chain's direction and its
-          // step is half to one and a half predicted steps. Q4 steps below 2^13: the products
-          // below 2^27, their squares below 2^54.
-          const std::int64_t ax = e.x_q4 - last.x_q4, ay = e.y_q4 - last.y_q4;
-          const std::int64_t cross = ax * py - ay * px;
-          const std::int64_t len2 = static_cast<std::int64_t>(px) * px + static_cast<std::int64_t>(py) * py;
-          const std::int64_t dot = ax * px + ay * py;
-          const std::int64_t tol = p.join_tolerance_q4;
-          if (cross * cross > tol * tol * len2 || 2 * dot < len2 || 2 * dot > 3 * len2) continue;
-        }
-      } else {
-        // A single point fixes no direction: accept slopes up to 3 (rise per scan spacing).
-        const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
-        const std::int32_t along = (dx * ux + dy * uy) / kOneQ14;
-        err = along < 0 ? -along : along;
-        if (err > 3 * p.scan_spacing_px * 16 * gap + p.join_tolerance_q4) continue;
-      }
-      if (best < 0 || err < best_err) {
-        best = k;
-        best_err = err;
-      }
-    }
-    if (best >= 0) {
-      Chain& c = ch.c[best];
-      c.prev = c.last;
-      c.last = static_cast<std::int16_t>(i);
-      c.members[c.count++] = static_cast<std::int16_t>(i);
-    } else {
-      // A new chain: a free slot, else one that has ended too short to be fitted (no edge point
-      // within max_scan_gap scan lines can extend it any more), else none.
-      int slot = ch.n < kMaxChains ? ch.n++ : -1;
-      for (int k = 0; slot < 0 && k < ch.n; ++k)
-        if (ch.c[k].count < p.min_line_points &&
-            e.scan - out.edges[ch.c[k].last].scan > p.max_scan_gap)
-          slot = k;
-      if (slot < 0) {
-        out.chains_truncated = true;
-        continue;
-      }
-      Chain& c = ch.c[slot];
-      c.first = c.last = static_cast<std::int16_t>(i);
-      c.prev = -1;
-      c.count = 1;
-      c.type = e.type;
-      c.members[0] = static_cast<std::int16_t>(i);
-    }
-  }
-
-  // Fit each long enough chain. A chain that turns a corner (two lines meeting at a small angle
-  // in the image, which the join tolerance lets through) fits badly: it is split at the member
-  // farthest from the chord between its ends and each part is fitted again (split-and-fit).
-  for (int k = 0; k < ch.n; ++k) {
-    const Chain& c = ch.c[k];
-    if (c.count < p.min_line_points) continue;
-    struct Range {
-      std::int16_t first, last;  // member indices, inclusive
-    };
-    Range stack[kMaxSplitRanges];
-    int depth = 0;
-    stack[depth++] = Range{0, static_cast<std::int16_t>(c.count - 1)};
-    while (depth > 0) {
-      const Range r = stack[--depth];
-      const int n = r.last - r.first + 1;
-      if (n < p.min_line_points) continue;
-      std::int32_t xs[kMaxScanLines], ys[kMaxScanLines];
-      for (int m = 0; m < n; ++m) {
-        xs[m] = out.edges[c.members[r.first + m]].x_q4;
-        ys[m] = out.edges[c.members[r.first + m]].y_q4;
-      }
-      FieldLine fl{};
-      const bool fitted = fit_line(xs, ys, n, &fl);
-      // The farthest point from the fitted line (Q4): one stray edge point (a blob, the start of
-      // another line) can pull a short chain's fit while its RMS stays small.
-      std::int32_t worst_q4 = 0;
-      if (fitted) {
-        for (int m = 0; m < n; ++m) {
-          // |dx|, |dy| < 2^13 (Q4), directions Q14: the sum stays below 2^28.
-          std::int32_t d = ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
-                            (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) / kOneQ14;
-          if (d < 0) d = -d;
-          if (d > worst_q4) worst_q4 = d;
-        }
-      }
-      if (!fitted || fl.residual_q4 > p.max_residual_q4 || worst_q4 > p.max_point_offset_q4) {
-        if (!fitted || n < 2 * p.min_line_points - 1) continue;
-        // Q4 coordinates below 2^13: the cross products stay below 2^28.
-        const std::int32_t ax = xs[0], ay = ys[0];
-        const std::int32_t bx = xs[n - 1] - ax, by = ys[n - 1] - ay;
-        int split = -1;
-        std::int32_t far = -1;
-        for (int m = 1; m < n - 1; ++m) {
-          std::int32_t cr = (xs[m] - ax) * by - (ys[m] - ay) * bx;
-          if (cr < 0) cr = -cr;
-          if (cr > far) {
-            far = cr;
-            split = m;
-          }
-        }
-        if (split < 0) continue;
-        if (depth + 2 > kMaxSplitRanges) {
-          out.lines_truncated = true;
-          continue;
-        }
-        // The corner point is dropped: it may lie on either line (or between them, blurred),
-        // and on the wrong one it stretches that line past the corner. The later part is pushed
-        // first so that lines come out in scan order.
-        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split + 1), r.last};
-        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split - 1)};
-        continue;
-      }
-      if (out.line_count >= kMaxLines) {
-        out.lines_truncated = true;
-        continue;
-      }
-      fl.type = c.type;
-      fl.on_ground = pixel_to_ground(cam, fl.x0_q4, fl.y0_q4, p.max_ground_range_mm,
-                                     &fl.ground_x0_mm, &fl.ground_y0_mm) &&
-                     pixel_to_ground(cam, fl.x1_q4, fl.y1_q4, p.max_ground_range_mm,
-                                     &fl.ground_x1_mm, &fl.ground_y1_mm);
-      if (!fl.on_ground) fl.ground_x0_mm = fl.ground_y0_mm = fl.ground_x1_mm = fl.ground_y1_mm = 0;
-      out.lines[out.line_count++] = fl;
-    }
-  }
+  chain_edges(out, 0, out.edge_count, ux, uy, p, ch);
+  fit_chains(ch, cam, p, out, [](const FieldLine&) { return true; });
 
   // Intersections of pairs at a large enough angle, inside the image plus a margin.
   const std::int32_t min_sin = sin_q14(p.min_intersection_angle_urad);
