@@ -226,6 +226,8 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES")) p.lines.max_edges_per_scan = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_WIDTH_FACTOR")) p.lines.line_width_factor = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_FURTHER_EVERY")) p.lines.further_scan_every = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_REACH")) p.lines.further_reach_px = std::atoi(e);
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
   bool goal_seen = false, robot_seen = false;

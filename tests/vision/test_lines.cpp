@@ -508,7 +508,18 @@ TEST(Lines, EveryScanLineStaysInsideTheImageAtAnyRoll) {
     const Horizon hz = compute_horizon(cam, 208);
     auto img = make_random(static_cast<std::uint32_t>(roll_urad + 2000000), 200);
     ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk) << roll_urad;
-    EXPECT_LE(out->edge_count, out->scan_lines);
+    // The scans up: at most two edges on every second of them (the defaults); the cross scans'
+    // edges come after theirs. Every edge point lies inside the image.
+    int up = 0;
+    for (int i = 0; i < out->edge_count; ++i) {
+      const EdgePoint& e = out->edges[i];
+      up += e.cross == 0 ? 1 : 0;
+      if (i > 0) {
+        EXPECT_GE(e.cross, out->edges[i - 1].cross);
+      }
+      EXPECT_TRUE(e.x_q4 >= 0 && e.x_q4 < 208 * 16 && e.y_q4 >= 0 && e.y_q4 < 160 * 16);
+    }
+    EXPECT_LE(2 * up, 3 * out->scan_lines);
     EXPECT_GT(out->scan_lines, 40);
   }
 }
@@ -719,11 +730,70 @@ ScanScene scan_scene(std::uint32_t seed) {
   return s;
 }
 
+TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
+  // A painted line straight ahead of the robot runs along the scan lines up in the image: one
+  // or two of them run inside it, so they give one edge point or none. The cross scans (along
+  // the horizon) cross it square and find it; a diagonal line, which both families find, is
+  // reported once.
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = blank_image();
+  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+  paint_floor_segment(img.get(), cam, 250, 10, 1200, 10, 12.5);
+  paint_floor_segment(img.get(), cam, 350, -40, 900, -260, 12.5);
+  // Reported lines lying along the floor segment (ax, ay)-(bx, by): both floor ends within
+  // 60 mm of its supporting line.
+  const auto along = [](const LineResult& r, double ax, double ay, double bx, double by) {
+    int n = 0;
+    const double dx = bx - ax, dy = by - ay, len = std::hypot(dx, dy);
+    for (int i = 0; i < r.line_count; ++i) {
+      const FieldLine& l = r.lines[i];
+      if (!l.on_ground || l.type != LineType::kFieldLine) continue;
+      const double d0 = std::fabs((l.ground_x0_mm - ax) * dy - (l.ground_y0_mm - ay) * dx) / len;
+      const double d1 = std::fabs((l.ground_x1_mm - ax) * dy - (l.ground_y1_mm - ay) * dx) / len;
+      if (d0 < 60 && d1 < 60) ++n;
+    }
+    return n;
+  };
+  auto out = std::make_unique<LineResult>();
+  LineParams up_only;
+  up_only.cross_scan_spacing_px = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, up_only, *out), LineStatus::kOk);
+  EXPECT_EQ(along(*out, 250, 10, 1200, 10), 0);
+  const int diagonal_up = along(*out, 350, -40, 900, -260);
+  EXPECT_GE(diagonal_up, 1);
+  LineParams with_cross;
+  with_cross.cross_scan_spacing_px = 8;
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, cam, hz, with_cross, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  EXPECT_EQ(along(*out, 250, 10, 1200, 10), 1);
+  EXPECT_EQ(along(*out, 350, -40, 900, -260), diagonal_up);  // no second copy from the cross scans
+  int cross = 0;
+  for (int i = 0; i < out->edge_count; ++i) cross += out->edges[i].cross;
+  EXPECT_GE(cross, 8);
+  // The line straight ahead: steep in the image, along x on the floor.
+  for (int i = 0; i < out->line_count; ++i) {
+    const FieldLine& l = out->lines[i];
+    if (std::abs(l.ground_y0_mm - 10) > 30 || std::abs(l.ground_y1_mm - 10) > 30) continue;
+    EXPECT_GT(std::abs(l.dir_y_q14), 4 * std::abs(l.dir_x_q14));
+    EXPECT_GE(l.points, 8);
+    EXPECT_GT(std::abs(l.ground_x1_mm - l.ground_x0_mm), 500);
+  }
+  // Off, and out of range, spacings.
+  LineParams bad;
+  bad.cross_scan_spacing_px = 1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, bad, *out), LineStatus::kBadParams);
+  bad.cross_scan_spacing_px = kMaxScanSpacingPx + 1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, bad, *out), LineStatus::kBadParams);
+}
+
 TEST(Lines, ScanIsBitExactAtEveryRoll) {
   // The carpet and run walks have a row-stepping path for scan lines that move one row a step
   // (rolls below 45 degrees, with the Y band) and the general one (steeper rolls, labels only).
   // This golden was recorded with the general loops alone (lines.cpp before the row walks), so
-  // it pins the row walks to them bit for bit: both signs of roll, unrolled (step_x 0), exactly
+  // it pins the row walks to them bit for bit (the cross scans' row walk too: re-recorded with
+  // cross_run replaced by the general loops when the cross scans came): both signs of roll, unrolled (step_x 0), exactly
   // 45 degrees (|step_x| = |step_y|), upside down (scanning down the image), every edge per scan
   // setting, the labels-only scan and the tag row. The digest covers the scan's output (edge
   // points, scan lines, flags), not the chaining and fitting after it.
@@ -742,9 +812,10 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
                               {"scan_labels_only", false, 2, 2, 16, 40}};
   auto out = std::make_unique<LineResult>();
   Golden g("vision_lines_scan");
-  std::int32_t field_edges = 0, border_edges = 0;
+  std::int32_t field_edges = 0, border_edges = 0, cross_edges = 0;
   for (const Setting& st : settings) {
     LineParams p;
+    p.cross_scan_spacing_px = 8;  // the cross scans' walk is pinned too, whatever the default
     p.max_edges_per_scan = st.edges;
     p.min_green_px = st.min_green;
     p.min_line_contrast_y = st.contrast_y;
@@ -764,8 +835,9 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
           for (int i = 0; i < out->edge_count; ++i) {
             const EdgePoint& e = out->edges[i];
             d.add_i32(e.x_q4).add_i32(e.y_q4).add_i16(e.scan);
-            d.add_u8(static_cast<std::uint8_t>(e.type));
+            d.add_u8(static_cast<std::uint8_t>(e.type)).add_u8(e.cross);
             (e.type == LineType::kFieldLine ? field_edges : border_edges) += 1;
+            cross_edges += e.cross;
           }
         }
       }
@@ -775,6 +847,8 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
   // The scenes give both kinds of edge in numbers (else the digest would pin little).
   EXPECT_GT(field_edges, 1000);
   EXPECT_GT(border_edges, 1000);
+  std::printf("scan golden: %d field, %d border, %d cross edges\n", field_edges, border_edges,
+              cross_edges);
 }
 
 }  // namespace

@@ -12,6 +12,11 @@ constexpr std::uint8_t kGreen = label_index(Label::kGreen);
 constexpr std::uint8_t kWhite = label_index(Label::kWhite);
 constexpr std::uint8_t kUnknown = label_index(Label::kUnknown);
 
+// A cross-scan line within 10 degrees (sin 10 deg = 0.1736, Q14) of a line of the scans up and
+// within 3 px (Q4) of it is that line found again: not reported twice.
+constexpr std::int32_t kCrossDuplicateSinQ14 = 2845;
+constexpr std::int32_t kCrossDuplicateQ4 = 3 * 16;
+
 struct Chain {
   std::int16_t first, last, prev;  // edge indices (prev: the one before last, or -1)
   std::int16_t count;
@@ -654,6 +659,90 @@ __attribute__((noinline)) bool scan_run(const CarpetTest& ct, Walk& io, std::int
                         : scan_rows<true>(ct, io, stop_left, r);
 }
 
+// The cross scans' walk: a scan along the horizon whose step moves exactly one pixel in x (every
+// cross scan unless the camera rolls by 45 degrees or more), labels only. The search and the run
+// are those of seek_general and walk_general without the Y band, bit for bit (Lines.ScanIsBitExact-
+// AtEveryRoll), read through a row pointer that moves only when y changes; at small rolls carpet
+// past min_green is skipped four labels at a time while they lie in one row. Returns false when
+// the walk ends without a run (the walk then stands past its end, as seek_general leaves it).
+__attribute__((noinline)) bool cross_run(const CarpetTest& ct, Walk& io, ScanRun& r) {
+  const LabelImage& img = *ct.img;
+  const std::int32_t dx = io.step_x > 0 ? 1 : -1, sy = io.step_y, min_green = ct.min_green;
+  constexpr std::uint32_t kGreenWord = 0x01010101u * kGreen;
+  // Skipping pays only where a row holds many pixels of the scan (a roll below 1/16 rad): at a
+  // larger roll the four pixels ahead cross a row too often and the test costs more than it saves.
+  const bool skip = sy <= 4096 && sy >= -4096;
+  const std::int32_t left0 = io.left, fx0 = io.fx, step_x = io.step_x;
+  std::int32_t x = io.fx >> 16, fy = io.fy, y = fy >> 16, left = left0;
+  const std::uint8_t* row = img.px[y];
+  // One pixel on; the row pointer is formed only for a pixel of the walk (inside the image).
+  const auto step = [&] {
+    x += dx;
+    fy += sy;
+    --left;
+    if (left > 0 && (fy >> 16) != y) {
+      y = fy >> 16;
+      row = img.px[y];
+    }
+  };
+  const auto moved = [&](Walk& wk) {
+    wk.fx = fx0 + (left0 - left) * step_x;
+    wk.fy = fy;
+    wk.left = left;
+  };
+  std::int32_t green = 0;
+  bool found = false;
+  while (left > 0) {
+    const std::uint8_t l = row[x];
+    if (l == kGreen) {
+      ++green;
+      if (skip && green >= min_green) {
+        // The next four pixels, when they lie in this row and are all carpet: as four steps on
+        // carpet (left > 4: they are the walk's; |4 sy| < 2^18 keeps fy in range).
+        std::uint32_t word;
+        while (left > 4 && ((fy + 4 * sy) >> 16) == y &&
+               (std::memcpy(&word, row + (dx > 0 ? x + 1 : x - 4), 4), word == kGreenWord)) {
+          x += 4 * dx;
+          fy += 4 * sy;
+          left -= 4;
+          green += 4;
+        }
+      }
+    } else if ((l == kWhite || l == kUnknown) && green >= min_green) {
+      found = true;
+      break;
+    } else {
+      green = 0;
+    }
+    step();
+  }
+  moved(io);
+  if (!found) return false;
+  std::int32_t white = 0, pixels = 0;
+  r.beyond = 0xff;
+  r.green_y_q4 = 0;
+  r.last_x = x;
+  r.last_y = y;
+  while (left > 0) {
+    const std::uint8_t q = row[x];
+    if (q != kWhite && q != kUnknown) {
+      r.beyond = q;
+      break;
+    }
+    if (q == kWhite) ++white;
+    ++pixels;
+    r.last_x = x;
+    r.last_y = y;
+    step();
+  }
+  r.white = white;
+  r.bright = white;
+  r.pixels = pixels;
+  r.at = io;
+  moved(r.at);
+  return true;
+}
+
 // Whether the floor directions of a and b (their ground end points, mm) meet at an angle whose
 // sine squared is at least sin2_q14. The directions are halved until their components are
 // below 2^11 (a line of at least 1 m keeps 10 bits, a shorter one its exact millimetres): then
@@ -802,7 +891,7 @@ void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_
 // Chains the edge points out.edges[begin, end) of one family of scan lines (in scan order), walked
 // along (ux, uy) (Q14): each point joins the open chain it continues best, or starts one.
 void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int32_t ux,
-                 std::int32_t uy, const LineParams& p, Chains& ch) {
+                 std::int32_t uy, std::int32_t spacing_px, const LineParams& p, Chains& ch) {
   ch.n = 0;
   for (std::int32_t i = begin; i < end; ++i) {
     const EdgePoint& e = out.edges[i];
@@ -846,7 +935,7 @@ void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int
         const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
         const std::int32_t along = (dx * ux + dy * uy) / kOneQ14;
         err = along < 0 ? -along : along;
-        if (err > 3 * p.scan_spacing_px * 16 * gap + p.join_tolerance_q4) continue;
+        if (err > 3 * spacing_px * 16 * gap + p.join_tolerance_q4) continue;
       }
       if (best < 0 || err < best_err) {
         best = k;
@@ -991,7 +1080,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_intersection_points < 0 ||
       p.further_scan_every > kMaxScanLines || p.line_width_factor < 1 ||
       p.line_width_factor > kMaxLineWidthFactor || p.min_ground_intersection_angle_urad < 0 ||
-      p.min_ground_intersection_angle_urad > kHalfPiMicroRad)
+      p.min_ground_intersection_angle_urad > kHalfPiMicroRad || p.further_reach_px < 0 ||
+      p.further_reach_px > kMaxIntersectionReachPx ||
+      (p.cross_scan_spacing_px != 0 && (p.cross_scan_spacing_px < kMinScanSpacingPx ||
+                                        p.cross_scan_spacing_px > kMaxScanSpacingPx)))
     return LineStatus::kBadParams;
   const std::int32_t w = img.width, h = img.height;
   if (w < 1 || h < 1 || w > kMaxWidth || h > kMaxHeight) return LineStatus::kBadFrame;
@@ -1096,7 +1188,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       e.y_q4 = ey;
       e.scan = static_cast<std::int16_t>(scan);
       e.type = type;
-      e.reserved = 0;
+      e.cross = 0;
       return true;
     };
     {
@@ -1109,7 +1201,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       }
     }
     ScanRun r;
-    while (scan_run(carpet, wk, stop_left, r)) {
+    // Past a field line the search for the next edge ends further_reach_px beyond it (or at the
+    // horizon cut, whichever comes first).
+    std::int32_t search_stop = stop_left;
+    while (scan_run(carpet, wk, search_stop, r)) {
       const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
       // The pixel before the run along the scan line (the run's first pixel at the image edge).
       const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
@@ -1146,14 +1241,106 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
       // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
       if (type == LineType::kBorder || ++accepted >= edges_here) break;
+      if (p.further_reach_px > 0)
+        search_stop = wk.left - p.further_reach_px > stop_left ? wk.left - p.further_reach_px
+                                                               : stop_left;
     }
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);
 
   // Chain edge points of neighbouring scan lines that continue a straight line, and fit them.
   Chains ch;
-  chain_edges(out, 0, out.edge_count, ux, uy, p, ch);
+  chain_edges(out, 0, out.edge_count, ux, uy, p.scan_spacing_px, p, ch);
   fit_chains(ch, cam, p, out, [](const FieldLine&) { return true; });
+
+  // Cross scans (LineParams::cross_scan_spacing_px): along the horizon, offset along the scan
+  // direction up, each clipped to the image as the scan lines up are; labels only.
+  if (p.cross_scan_spacing_px > 0) {
+    const std::int32_t first_cross = out.edge_count;
+    const std::int32_t up_lines = out.line_count;
+    const CarpetTest labels{&img, nullptr, 0, p.min_green_px, 0, 0, 0};
+    std::int32_t cross = 0;
+    bool full = false;
+    for (std::int32_t s = -half; s <= half && cross < kMaxScanLines && !full;
+         s += p.cross_scan_spacing_px, ++cross) {
+      const std::int32_t px_q16 = w * 32768 + s * ux * 4;
+      const std::int32_t py_q16 = h * 32768 + s * uy * 4;
+      // Moved along the cross scan to a pixel centre on its major axis (x when the scan lines up
+      // are y-major): at most half a pixel, so the products stay below 2^29.
+      std::int32_t x0_q16, y0_q16;
+      if (major_y) {
+        x0_q16 = floor_div(px_q16, 65536) * 65536 + 32768;
+        y0_q16 = py_q16 + div_round32((x0_q16 - px_q16) * hy, hx);
+      } else {
+        y0_q16 = floor_div(py_q16, 65536) * 65536 + 32768;
+        x0_q16 = px_q16 + div_round32((y0_q16 - py_q16) * hx, hy);
+      }
+      std::int32_t k_lo = -2 * half, k_hi = 2 * half;
+      clip_steps(x0_q16, across.step_x, limit_x_q16, &k_lo, &k_hi);
+      clip_steps(y0_q16, across.step_y, limit_y_q16, &k_lo, &k_hi);
+      if (k_lo > k_hi) continue;
+      const std::int32_t total = k_hi - k_lo + 1;
+      const std::int32_t fx = x0_q16 + k_lo * across.step_x, fy = y0_q16 + k_lo * across.step_y;
+      // Parallel to the horizon: a cross scan whose two ends lie above it has no floor.
+      if (hz.valid &&
+          height_above_horizon_q4(hz, w, fx >> 12, fy >> 12) > horizon_margin_q4 &&
+          height_above_horizon_q4(hz, w, (fx + (total - 1) * across.step_x) >> 12,
+                                  (fy + (total - 1) * across.step_y) >> 12) > horizon_margin_q4)
+        continue;
+      Walk wk{fx, fy, across.step_x, across.step_y, total};
+      std::int32_t accepted = 0;
+      ScanRun r;
+      const bool row_walk = across.step_x == 65536 || across.step_x == -65536;
+      while (accepted < kMaxEdgesPerCrossScan &&
+             (row_walk ? cross_run(labels, wk, r) : scan_run(labels, wk, 0, r))) {
+        // The search needs carpet before a run, so the pixel before it is inside the image.
+        const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
+        const std::int32_t before_x = (wk.fx - wk.step_x) >> 16;
+        const std::int32_t before_y = (wk.fy - wk.step_y) >> 16;
+        wk = r.at;
+        RunFloor floor;
+        if (r.beyond != kGreen || r.pixels > p.max_line_width_px ||
+            r.white < p.min_line_white_px ||
+            run_has_line_width(cam, rays, x, y, r.last_x, r.last_y, before_x, before_y, p,
+                               &floor) != 1)
+          continue;
+        const std::int32_t ex = (x + r.last_x) * 8 + 8, ey = (y + r.last_y) * 8 + 8;
+        if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) continue;
+        if (out.edge_count >= kMaxEdgePoints) {
+          out.edges_truncated = true;
+          full = true;
+          break;
+        }
+        EdgePoint& e = out.edges[out.edge_count++];
+        e.x_q4 = ex;
+        e.y_q4 = ey;
+        e.scan = static_cast<std::int16_t>(cross);
+        e.type = LineType::kFieldLine;
+        e.cross = 1;
+        ++accepted;
+      }
+    }
+    chain_edges(out, first_cross, out.edge_count, hx, hy, p.cross_scan_spacing_px, p, ch);
+    fit_chains(ch, cam, p, out, [&](const FieldLine& fl) {
+      // Steeper than 45 degrees in the image: nearer the scan direction up than the horizon.
+      // Q14 unit vectors: the products below 2^28.
+      const std::int32_t along_up = (fl.dir_x_q14 * ux + fl.dir_y_q14 * uy) / kOneQ14;
+      const std::int32_t along_h = (fl.dir_x_q14 * hx + fl.dir_y_q14 * hy) / kOneQ14;
+      if ((along_up < 0 ? -along_up : along_up) < (along_h < 0 ? -along_h : along_h)) return false;
+      // Not a line the scans up found already: within kCrossDuplicateSinQ14 of its direction and
+      // kCrossDuplicateQ4 of it (Q4 image coordinates below 2^13: products below 2^27).
+      for (std::int32_t i = 0; i < up_lines; ++i) {
+        const FieldLine& o = out.lines[i];
+        const std::int32_t cr = (o.dir_x_q14 * fl.dir_y_q14 - o.dir_y_q14 * fl.dir_x_q14) / kOneQ14;
+        if ((cr < 0 ? -cr : cr) > kCrossDuplicateSinQ14) continue;
+        const std::int32_t d = ((fl.mean_x_q4 - o.mean_x_q4) * o.dir_y_q14 -
+                                (fl.mean_y_q4 - o.mean_y_q4) * o.dir_x_q14) /
+                               kOneQ14;
+        if ((d < 0 ? -d : d) <= kCrossDuplicateQ4) return false;
+      }
+      return true;
+    });
+  }
 
   // Intersections of pairs at a large enough angle, inside the image plus a margin.
   const std::int32_t min_sin = sin_q14(p.min_intersection_angle_urad);

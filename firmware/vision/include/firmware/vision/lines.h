@@ -55,6 +55,9 @@ inline constexpr int kMaxScanSpacingPx = 52;
 // crosses at most two more painted lines in any view of the field (a T's bar and the line behind
 // it, or both sides of the centre circle), and the border always ends it.
 inline constexpr int kMaxEdgesPerScan = 4;
+// Edges one cross scan may accept: a row of the floor crosses at most four steep lines in a view
+// of the field (both sides of a penalty box and the lines beside it); more are dropped.
+inline constexpr int kMaxEdgesPerCrossScan = 4;
 // Edge points of one frame: at the default 4 px spacing at most 67 scan lines meet the image, so
 // this holds two edges for every one of them (the field's lines behind the nearest one); the
 // frame result's memory budget (vision_frame.h) keeps it at that. More edges (a smaller spacing,
@@ -100,6 +103,20 @@ struct LineParams {
   // first edge (1: all of them; 2, the default, halves the cost of the second edge: the lines
   // behind are farther, and chains bridge max_scan_gap = 2 scan lines).
   std::int32_t further_scan_every = 2;
+  // Past a field line, the search for the next edge ends this many pixels beyond it (0: at the
+  // horizon). The lines behind the nearest one lie close behind it in the image (a T's bar, the
+  // other side of a box or circle); beyond 48 px the lab evaluation found no more (docs/
+  // evaluation.md, "Lines, session 4"), and the walk over the far carpet is what the further edge
+  // costs.
+  std::int32_t further_reach_px = 64;
+  // Cross scans: lines along the horizon, cross_scan_spacing_px apart (0: none), walked over the
+  // floor below the horizon, labels only. A line steeper than 45 degrees in the image (a line
+  // receding from the robot) runs nearly along the scan lines up: few of them cross it, each at a
+  // glancing angle, so it yields too few edge points; a cross scan crosses it nearly square. Every
+  // green-white-green run of a painted line's width on the floor is an edge point (up to
+  // kMaxEdgesPerCrossScan a cross scan); their chains are fitted as the others', and a fitted line
+  // is kept when it is steeper than 45 degrees and no line of the scans up lies along it.
+  std::int32_t cross_scan_spacing_px = 0;
   std::int32_t min_green_px = 2;
   // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
   std::int32_t max_line_width_px = 64;
@@ -147,9 +164,9 @@ struct LineParams {
 
 struct EdgePoint {
   std::int32_t x_q4, y_q4;
-  std::int16_t scan;  // scan-line index
+  std::int16_t scan;  // scan-line index (of its family)
   LineType type;
-  std::uint8_t reserved;
+  std::uint8_t cross;  // 1: found by a cross scan (along the horizon), 0: by a scan line up
 };
 
 struct FieldLine {
