@@ -1082,6 +1082,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.line_width_factor > kMaxLineWidthFactor || p.min_ground_intersection_angle_urad < 0 ||
       p.min_ground_intersection_angle_urad > kHalfPiMicroRad || p.further_reach_px < 0 ||
       p.further_reach_px > kMaxIntersectionReachPx ||
+      p.min_cross_line_points < 2 || p.min_cross_line_points > kMaxScanLines ||
       (p.cross_scan_spacing_px != 0 && (p.cross_scan_spacing_px < kMinScanSpacingPx ||
                                         p.cross_scan_spacing_px > kMaxScanSpacingPx)))
     return LineStatus::kBadParams;
@@ -1306,6 +1307,22 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
           continue;
         const std::int32_t ex = (x + r.last_x) * 8 + 8, ey = (y + r.last_y) * 8 + 8;
         if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) continue;
+        // Steep here: through the run's middle the paint reaches along the scan direction up at
+        // least as far as the run is long (less one pixel), as it does where a line at 45 degrees
+        // or more is crossed; a shallower line crossed at a glancing angle is only its width thick
+        // that way. Each half walked at most the run's length.
+        {
+          const std::int32_t mx = (x + r.last_x) * 32768 + 32768;
+          const std::int32_t my = (y + r.last_y) * 32768 + 32768;
+          std::int32_t ax, ay, bx, by;
+          walk_across(img, nullptr, 0, 0, 0, p, mx, my, step_x_q16, step_y_q16, r.pixels, &ax,
+                      &ay);
+          walk_across(img, nullptr, 0, 0, 0, p, mx, my, -step_x_q16, -step_y_q16, r.pixels, &bx,
+                      &by);
+          const std::int32_t extent = (major_y ? (ay > by ? ay - by : by - ay)
+                                               : (ax > bx ? ax - bx : bx - ax)) + 1;
+          if (extent < r.pixels - 1) continue;
+        }
         if (out.edge_count >= kMaxEdgePoints) {
           out.edges_truncated = true;
           full = true;
@@ -1321,7 +1338,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       }
     }
     chain_edges(out, first_cross, out.edge_count, hx, hy, p.cross_scan_spacing_px, p, ch);
-    fit_chains(ch, cam, p, out, [&](const FieldLine& fl) {
+    // Cross scans lie further apart than the scans up, and a steep line spans few rows.
+    LineParams pc = p;
+    pc.min_line_points = p.min_cross_line_points;
+    fit_chains(ch, cam, pc, out, [&](const FieldLine& fl) {
       // Steeper than 45 degrees in the image: nearer the scan direction up than the horizon.
       // Q14 unit vectors: the products below 2^28.
       const std::int32_t along_up = (fl.dir_x_q14 * ux + fl.dir_y_q14 * uy) / kOneQ14;

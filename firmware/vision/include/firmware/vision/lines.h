@@ -117,6 +117,9 @@ struct LineParams {
   // kMaxEdgesPerCrossScan a cross scan); their chains are fitted as the others', and a fitted line
   // is kept when it is steeper than 45 degrees and no line of the scans up lies along it.
   std::int32_t cross_scan_spacing_px = 0;
+  // Edge points a cross-scan chain needs to be fitted: at 8 px spacing a steep line 24 px long in
+  // the image (the evaluation's shortest) meets three cross scans.
+  std::int32_t min_cross_line_points = 3;
   std::int32_t min_green_px = 2;
   // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
   std::int32_t max_line_width_px = 64;
