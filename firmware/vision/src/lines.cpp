@@ -849,6 +849,16 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
                                                      : hz.v_at_left_q4 - hz.v_at_right_q4) / w
                : 0;
   const std::int32_t horizon_margin_q4 = 32 + slope_q4;
+  // Heights above the horizon (height_above_horizon_q4) of the scan lines' ends and of every edge
+  // point: pixels of the image, so the 32-bit form (camera_geometry.h) in the common case.
+  const HorizonHeight hh = horizon_height(hz, w);
+  const auto above_q4 = [&hz, &hh, w](std::int32_t u_q4, std::int32_t v_q4) {
+    constexpr auto kMax = static_cast<std::uint32_t>(kHorizonFastMaxQ4);
+    return hh.fast && static_cast<std::uint32_t>(u_q4) <= kMax &&
+                   static_cast<std::uint32_t>(v_q4) <= kMax
+               ? horizon_height_fast_q4(hh, u_q4, v_q4)
+               : height_above_horizon_q4(hz, w, u_q4, v_q4);
+  };
   // Scan direction: up in the world (perpendicular to the horizon); offsets along the horizon.
   const std::int32_t ux = hz.up_x_q14, uy = hz.up_y_q14;
   const std::int32_t hx = -uy, hy = ux;  // along the horizon
@@ -904,9 +914,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     // the exact test per edge below decides.
     std::int32_t stop_left = 0;  // the search ends with this many pixels left
     if (hz.valid && total > 1) {
-      const std::int32_t h0_q4 = height_above_horizon_q4(hz, w, fx >> 12, fy >> 12);
-      const std::int32_t h1_q4 = height_above_horizon_q4(
-          hz, w, (fx + (total - 1) * step_x_q16) >> 12, (fy + (total - 1) * step_y_q16) >> 12);
+      const std::int32_t h0_q4 = above_q4(fx >> 12, fy >> 12);
+      const std::int32_t h1_q4 =
+          above_q4((fx + (total - 1) * step_x_q16) >> 12, (fy + (total - 1) * step_y_q16) >> 12);
       if (h1_q4 > h0_q4) {
         // |h| <= 10^6 (clamped), total <= 2^9: the product stays below 2^31. Steps up to count
         // (rounded up) are at most the margin above the horizon.
@@ -923,7 +933,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     const std::int32_t edges_here = scan % p.further_scan_every == 0 ? p.max_edges_per_scan : 1;
     // Filter: edges of interest lie on the floor, below the horizon. false: no room left.
     const auto push_edge = [&](std::int32_t ex, std::int32_t ey, LineType type) {
-      if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) return true;
+      if (hz.valid && above_q4(ex, ey) > 0) return true;
       if (out.edge_count >= kMaxEdgePoints) {
         out.edges_truncated = true;
         return false;

@@ -60,6 +60,48 @@ struct Horizon {
 
 CameraFrame camera_frame(const CameraPose& pose, const CameraModel& model);
 
+// height_above_horizon_q4 (objects.h) for the per-pixel tests of the line scan, with one 32-bit
+// division instead of a 64-bit one (a library call on the 32-bit CPU). horizon_height() is built
+// once a frame; fast is true for a valid horizon of an image at most kHorizonFastMaxQ4 / 16 pixels
+// wide whose ends lie within 2^28 Q4 of the top and 2^15 Q4 of each other. Then, for pixels
+// 0 <= u_q4, v_q4 <= kHorizonFastMaxQ4, horizon_height_fast_q4() is the same integer formula
+// (v_left + round(dv u / (16 width)) - v, ties away from zero, clamped to +-10^6) without
+// overflow: |dv u| < 2^15 x 2^13 = 2^28, plus half the divisor below 2^29; |v_left| + |q| + |v| <
+// 2^28 + 2^28 + 2^13 < 2^31. Otherwise the caller uses height_above_horizon_q4.
+inline constexpr std::int32_t kHorizonFastMaxQ4 = 1 << 13;
+
+struct HorizonHeight {
+  bool fast;
+  std::int32_t v_left_q4, dv_q4;
+  std::uint32_t width_q4, half_width_q4;
+};
+
+constexpr HorizonHeight horizon_height(const Horizon& h, std::int32_t width) {
+  HorizonHeight hh{false, 0, 0, 1, 0};
+  if (!h.valid || width < 1 || width > kHorizonFastMaxQ4 / 16) return hh;
+  const std::int64_t dv = static_cast<std::int64_t>(h.v_at_right_q4) - h.v_at_left_q4;
+  if (dv >= (1 << 15) || dv <= -(1 << 15) || h.v_at_left_q4 >= (1 << 28) ||
+      h.v_at_left_q4 <= -(1 << 28))
+    return hh;
+  hh.fast = true;
+  hh.v_left_q4 = h.v_at_left_q4;
+  hh.dv_q4 = static_cast<std::int32_t>(dv);
+  hh.width_q4 = static_cast<std::uint32_t>(width) * 16;
+  hh.half_width_q4 = static_cast<std::uint32_t>(width) * 8;
+  return hh;
+}
+
+// hh.fast, 0 <= u_q4, v_q4 <= kHorizonFastMaxQ4 (see above).
+constexpr std::int32_t horizon_height_fast_q4(const HorizonHeight& hh, std::int32_t u_q4,
+                                              std::int32_t v_q4) {
+  const std::int32_t n = hh.dv_q4 * u_q4;
+  const std::uint32_t an = static_cast<std::uint32_t>(n < 0 ? -n : n);
+  const std::int32_t q = static_cast<std::int32_t>((an + hh.half_width_q4) / hh.width_q4);
+  const std::int32_t d = hh.v_left_q4 + (n < 0 ? -q : q) - v_q4;
+  return d > 1000000 ? 1000000 : d < -1000000 ? -1000000 : d;
+}
+
+
 // World direction (Q14, not normalised) of the ray through pixel (u, v) in Q4 pixels.
 void pixel_ray(const CameraFrame& cam, std::int32_t u_q4, std::int32_t v_q4, std::int32_t out[3]);
 // Positive when the pixel's ray points above the horizontal.
