@@ -33,11 +33,16 @@ struct Chains {
 // floor-width test. Usable (ok) when every component stays below 2^22 over the image, the camera
 // height is at most 2^16 dmm (6.5 m), its floor position within 2^24 dmm, and the line width at
 // most 2 x kFastLineWidthMm wide (line_width_mm x line_width_factor): then every product in
-// fast_line_width below fits 64 bits.
+// fast_line_width below fits 64 bits. The position is kept in 32 bits (it is below 2^24 dmm) so
+// that its products with ray components are single 32 x 32 -> 64-bit multiplications, as are
+// those with the range limit when it is below 2^31 dmm (lim_32 true; any ERS-7 range is).
 struct RayPlane {
   bool ok;
+  bool lim_32;
   std::int32_t base[3], per_x[3], per_y[3];
-  std::int64_t pos_x, pos_y, pos_z;  // dmm
+  std::int32_t pos_x, pos_y, pos_z;  // dmm
+  std::int32_t width_dmm;            // 10 x line_width_factor x line_width_mm, below 2^17
+  std::int64_t lim_dmm;              // max_ground_range_mm x 10, the floor points' range
 };
 
 constexpr std::int32_t kRayLimitQ18 = 1 << 22;
@@ -70,6 +75,9 @@ RayPlane ray_plane(const CameraFrame& cam, std::int32_t w, std::int32_t h, const
   rp.pos_x = cam.pos_dmm[0];
   rp.pos_y = cam.pos_dmm[1];
   rp.pos_z = cam.pos_dmm[2];
+  rp.width_dmm = 10 * p.line_width_factor * p.line_width_mm;
+  rp.lim_dmm = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
+  rp.lim_32 = rp.lim_dmm <= INT32_MAX && rp.lim_dmm >= INT32_MIN;
   return rp;
 }
 
@@ -100,28 +108,39 @@ bool within(std::int64_t a, std::int64_t b, std::int64_t c) {
 }
 
 // Floor point of pixel (x, y) in dmm from the ray plane, with one division (pixel_to_ground
-// takes seven): pos + pos_z d / a. false: no floor point within max_range_dmm (as
+// takes seven): pos + pos_z d / a. false: no floor point within rp.lim_dmm (as
 // pixel_to_ground). pos_z << 20 < 2^36, a >= 1: t < 2^36; |d| t < 2^58.
-bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_t max_range_dmm,
-                 std::int64_t* gx, std::int64_t* gy) {
-  const std::int64_t a = -static_cast<std::int64_t>(ray_at(rp, 2, x, y));
+bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_t* gx,
+                 std::int64_t* gy) {
+  const std::int32_t a = -ray_at(rp, 2, x, y);
   if (a <= 0) return false;
-  // A camera below 2^12 dmm (409 mm: the ERS-7's is at most ~300 mm) keeps pos_z << 20 in 32
-  // bits, and a < 2^22: the same quotient by one 32-bit division (the 64-bit one is a library
-  // call on the 32-bit CPU, ~100 instructions).
-  const std::int64_t t =
-      rp.pos_z < (1 << 12)
-          ? static_cast<std::int64_t>(static_cast<std::uint32_t>(rp.pos_z << 20) /
-                                      static_cast<std::uint32_t>(a))
-          : (rp.pos_z << 20) / a;
-  const auto scaled = [t](std::int64_t d) {
-    const std::int64_t v = d * t;
-    return v < 0 ? -((-v) >> 20) : v >> 20;
-  };
-  *gx = rp.pos_x + scaled(ray_at(rp, 0, x, y));
-  *gy = rp.pos_y + scaled(ray_at(rp, 1, x, y));
-  return *gx <= max_range_dmm && *gx >= -max_range_dmm && *gy <= max_range_dmm &&
-         *gy >= -max_range_dmm;
+  const std::int32_t dx = ray_at(rp, 0, x, y), dy = ray_at(rp, 1, x, y);
+  if (rp.pos_z < (1 << 12)) {
+    // A camera below 2^12 dmm (409 mm: the ERS-7's is at most ~300 mm) keeps pos_z << 20 in 32
+    // bits, and a < 2^22: the same quotient by one 32-bit division (the 64-bit one is a library
+    // call on the 32-bit CPU, ~100 instructions). Then t < 2^32 and d t = sign(d) |d| t, one
+    // unsigned 32 x 32 -> 64-bit multiplication (|d| t < 2^54), shifted as its magnitude: the
+    // same truncation towards zero as below.
+    const std::uint32_t t =
+        (static_cast<std::uint32_t>(rp.pos_z) << 20) / static_cast<std::uint32_t>(a);
+    const auto scaled = [t](std::int32_t d) {
+      const auto m = static_cast<std::int64_t>(
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(d < 0 ? -d : d)) * t) >> 20);
+      return d < 0 ? -m : m;
+    };
+    *gx = rp.pos_x + scaled(dx);
+    *gy = rp.pos_y + scaled(dy);
+  } else {
+    const std::int64_t t = (static_cast<std::int64_t>(rp.pos_z) << 20) / a;
+    const auto scaled = [t](std::int64_t d) {
+      const std::int64_t v = d * t;
+      return v < 0 ? -((-v) >> 20) : v >> 20;
+    };
+    *gx = rp.pos_x + scaled(dx);
+    *gy = rp.pos_y + scaled(dy);
+  }
+  const std::int64_t lim = rp.lim_dmm;
+  return *gx <= lim && *gx >= -lim && *gy <= lim && *gy >= -lim;
 }
 
 // 1: the ends (x0, y0) and (x1, y1) project onto the floor within range and at most twice the
@@ -129,25 +148,30 @@ bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_
 // (the caller tries the blur allowance). The floor point of ray d is pos + pos_z d / a with
 // a = -d_z > 0, so the two ends are pos_z (d1 a0 - d0 a1) / (a0 a1) apart: compared without a
 // division. Bounds (see RayPlane): d < 2^22, so D < 2^45, pos_z D < 2^61, L a0 a1 < 2^61.
+// The products are formed from 32-bit factors (one multiplication each on the 32-bit CPU, where
+// a 64 x 64-bit product takes three) with the same exact values.
 int fast_line_width(const RayPlane& rp, std::int32_t x0, std::int32_t y0, std::int32_t x1,
-                    std::int32_t y1, const LineParams& p) {
-  const std::int64_t a0 = -static_cast<std::int64_t>(ray_at(rp, 2, x0, y0));
-  const std::int64_t a1 = -static_cast<std::int64_t>(ray_at(rp, 2, x1, y1));
+                    std::int32_t y1) {
+  const std::int32_t a0 = -ray_at(rp, 2, x0, y0);
+  const std::int32_t a1 = -ray_at(rp, 2, x1, y1);
   if (a0 <= 0 || a1 <= 0) return 0;
-  const std::int64_t dx0 = ray_at(rp, 0, x0, y0), dy0 = ray_at(rp, 1, x0, y0);
-  const std::int64_t dx1 = ray_at(rp, 0, x1, y1), dy1 = ray_at(rp, 1, x1, y1);
+  const std::int32_t dx0 = ray_at(rp, 0, x0, y0), dy0 = ray_at(rp, 1, x0, y0);
+  const std::int32_t dx1 = ray_at(rp, 0, x1, y1), dy1 = ray_at(rp, 1, x1, y1);
+  const auto mul = [](std::int32_t u, std::int32_t v) { return static_cast<std::int64_t>(u) * v; };
   // Range, as pixel_to_ground: |pos + pos_z d / a| <= lim on each axis, times a (> 0).
-  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-  const auto in_range = [&](std::int64_t dx, std::int64_t dy, std::int64_t a) {
-    const std::int64_t gx = rp.pos_x * a + rp.pos_z * dx, gy = rp.pos_y * a + rp.pos_z * dy;
-    return gx <= lim * a && gx >= -lim * a && gy <= lim * a && gy >= -lim * a;
+  const auto in_range = [&](std::int32_t dx, std::int32_t dy, std::int32_t a) {
+    const std::int64_t gx = mul(rp.pos_x, a) + mul(rp.pos_z, dx);
+    const std::int64_t gy = mul(rp.pos_y, a) + mul(rp.pos_z, dy);
+    const std::int64_t la =
+        rp.lim_32 ? mul(static_cast<std::int32_t>(rp.lim_dmm), a) : rp.lim_dmm * a;
+    return gx <= la && gx >= -la && gy <= la && gy >= -la;
   };
   if (!in_range(dx0, dy0, a0) || !in_range(dx1, dy1, a1)) return 0;
-  std::int64_t ex = (dx1 * a0 - dx0 * a1) * rp.pos_z, ey = (dy1 * a0 - dy0 * a1) * rp.pos_z;
+  std::int64_t ex = (mul(dx1, a0) - mul(dx0, a1)) * rp.pos_z;
+  std::int64_t ey = (mul(dy1, a0) - mul(dy0, a1)) * rp.pos_z;
   if (ex < 0) ex = -ex;
   if (ey < 0) ey = -ey;
-  const std::int64_t allowed =
-      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm * a0 * a1;
+  const std::int64_t allowed = mul(rp.width_dmm, a0) * a1;
   return within(ex, ey, allowed) ? 1 : -1;
 }
 
@@ -169,13 +193,11 @@ int run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t 
                        std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
                        std::int32_t by, const LineParams& p, RunFloor* rf) {
   if (rp.ok) {
-    const int fast = fast_line_width(rp, x0, y0, x1, y1, p);
+    const int fast = fast_line_width(rp, x0, y0, x1, y1);
     if (fast >= 0) return fast;
     // Wider than two line widths: the blur allowance, in dmm from the same rays.
-    const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-    if (!floor_point(rp, x0, y0, lim, &rf->ax, &rf->ay) ||
-        !floor_point(rp, x1, y1, lim, &rf->ex, &rf->ey) ||
-        !floor_point(rp, bx, by, lim, &rf->bgx, &rf->bgy))
+    if (!floor_point(rp, x0, y0, &rf->ax, &rf->ay) || !floor_point(rp, x1, y1, &rf->ex, &rf->ey) ||
+        !floor_point(rp, bx, by, &rf->bgx, &rf->bgy))
       return 0;
     const std::int64_t ax = rf->ax, ay = rf->ay, ex = rf->ex, ey = rf->ey;
     const std::int64_t bgx = rf->bgx, bgy = rf->bgy;
@@ -296,9 +318,8 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
   std::int32_t cx, cy, dx, dy;
   if (!chord_across(img, luma, stride, tag_end, g_q4, p, ac, mx, my, reach, &cx, &cy, &dx, &dy))
     return false;
-  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
   std::int64_t gcx, gcy, gdx, gdy;
-  if (!floor_point(rp, cx, cy, lim, &gcx, &gcy) || !floor_point(rp, dx, dy, lim, &gdx, &gdy))
+  if (!floor_point(rp, cx, cy, &gcx, &gcy) || !floor_point(rp, dx, dy, &gdx, &gdy))
     return false;
   const std::int64_t ax = rf.ax, ay = rf.ay, ex = rf.ex, ey = rf.ey, bgx = rf.bgx, bgy = rf.bgy;
   // Chords or a footprint of 2^15 dmm (3.3 m) or more on the floor belong to no painted line
@@ -432,10 +453,9 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   const std::int32_t fx = ((dx * 65536 + 32768) + ac.step_x) >> 16;
   const std::int32_t fy = ((dy * 65536 + 32768) + ac.step_y) >> 16;
   if (fx < 0 || fy < 0 || fx >= img.width || fy >= img.height) return false;
-  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
   std::int64_t ax, ay, bx, by, gx, gy;
-  if (!floor_point(rp, cx, cy, lim, &ax, &ay) || !floor_point(rp, dx, dy, lim, &bx, &by) ||
-      !floor_point(rp, fx, fy, lim, &gx, &gy))
+  if (!floor_point(rp, cx, cy, &ax, &ay) || !floor_point(rp, dx, dy, &bx, &by) ||
+      !floor_point(rp, fx, fy, &gx, &gy))
     return false;
   // A chord or footprint of 2^15 dmm (3.3 m) or more on the floor is no painted line seen
   // clearly: refused, so that the squares below stay under 2^31.
@@ -694,11 +714,20 @@ bool near_segment(const FieldLine& l, std::int64_t x, std::int64_t y, std::int64
 
 bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, FieldLine* out) {
   if (n < 2) return false;
-  std::int64_t sx = 0, sy = 0;
+  // Image coordinates (|x|, |y| below 2^14, Q4: any image up to 1024 px) and at most 2^15 points
+  // (small) keep the sums below 2^29, the centred coordinates below 2^15 and their products below
+  // 2^30 in 32 bits: 32-bit additions and multiplications (a 64 x 64-bit product takes three
+  // multiplications on the 32-bit CPU) with the same exact values as the general path. The sums
+  // are formed unsigned (wrapping is defined) and are exact when small; spread collects the
+  // coordinates offset by 2^14, all below 2^15 exactly when every coordinate is in range.
+  std::uint32_t usx = 0, usy = 0, spread = 0;
   for (std::int32_t i = 0; i < n; ++i) {
-    sx += xs[i];
-    sy += ys[i];
+    const auto ux = static_cast<std::uint32_t>(xs[i]), uy = static_cast<std::uint32_t>(ys[i]);
+    usx += ux;
+    usy += uy;
+    spread |= (ux + (1u << 14)) | (uy + (1u << 14));
   }
+  const bool small = n <= (1 << 15) && spread < (1u << 15);
   // div_round by n, in 32 bits when the sum fits (always for image coordinates: |sum| < 2^21),
   // which is one divu instead of a 64-bit library division on the 32-bit CPU.
   const auto mean_of = [n](std::int64_t sum) {
@@ -708,14 +737,36 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
     const std::int32_t q = ((s32 < 0 ? -s32 : s32) + n / 2) / n;
     return static_cast<std::int64_t>(s32 < 0 ? -q : q);
   };
-  const std::int64_t mx = mean_of(sx), my = mean_of(sy);
+  std::int64_t mx, my;
   // Second moments of the centred points (Q8); |dx| < 2^13, n <= 136: sums below 2^35.
   std::int64_t sxx = 0, syy = 0, sxy = 0;
-  for (std::int32_t i = 0; i < n; ++i) {
-    const std::int64_t dx = xs[i] - mx, dy = ys[i] - my;
-    sxx += dx * dx;
-    syy += dy * dy;
-    sxy += dx * dy;
+  std::int32_t mx32 = 0, my32 = 0;
+  if (small) {
+    // |sum| < 2^29: its 32-bit value (the unsigned sum's bit pattern, two's complement).
+    mx32 = static_cast<std::int32_t>(mean_of(static_cast<std::int32_t>(usx)));
+    my32 = static_cast<std::int32_t>(mean_of(static_cast<std::int32_t>(usy)));
+    mx = mx32;
+    my = my32;
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int32_t dx = xs[i] - mx32, dy = ys[i] - my32;
+      sxx += dx * dx;
+      syy += dy * dy;
+      sxy += dx * dy;
+    }
+  } else {
+    std::int64_t sx = 0, sy = 0;
+    for (std::int32_t i = 0; i < n; ++i) {
+      sx += xs[i];
+      sy += ys[i];
+    }
+    mx = mean_of(sx);
+    my = mean_of(sy);
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int64_t dx = xs[i] - mx, dy = ys[i] - my;
+      sxx += dx * dx;
+      syy += dy * dy;
+      sxy += dx * dy;
+    }
   }
   if (sxx + syy == 0) return false;
   // Principal axis angle: theta = atan2(2 Sxy, Sxx - Syy) / 2.
@@ -736,8 +787,12 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
   const auto down = [shift](std::int64_t v) { return v < 0 ? -((-v) >> shift) : v >> shift; };
   const std::int64_t ds = down(d);
   const std::int64_t ss = down(sxy);
+  // The 32-bit root (exact floor, as isqrt64) when the argument fits.
+  const auto root_arg = static_cast<std::uint64_t>(ds * ds + 4 * ss * ss);
   const std::int64_t root =
-      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(ds * ds + 4 * ss * ss)))
+      static_cast<std::int64_t>(root_arg <= 0xffffffffu
+                                    ? fx::isqrt32(static_cast<std::uint32_t>(root_arg))
+                                    : isqrt64(root_arg))
       << shift;
   std::int64_t lmin = (sxx + syy - root) / 2;
   if (lmin < 0) lmin = 0;
@@ -750,10 +805,23 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
                                : isqrt64(per_point));
   // End points: extreme projections onto the direction.
   std::int64_t tmin = 0, tmax = 0;
-  for (std::int32_t i = 0; i < n; ++i) {
-    const std::int64_t t = (xs[i] - mx) * out->dir_x_q14 + (ys[i] - my) * out->dir_y_q14;
-    if (i == 0 || t < tmin) tmin = t;
-    if (i == 0 || t > tmax) tmax = t;
+  if (small) {
+    // |dx| < 2^15, |dir| <= 2^14: |t| < 2^30.
+    const std::int32_t ux = out->dir_x_q14, uy = out->dir_y_q14;
+    std::int32_t lo = 0, hi = 0;
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int32_t t = (xs[i] - mx32) * ux + (ys[i] - my32) * uy;
+      if (i == 0 || t < lo) lo = t;
+      if (i == 0 || t > hi) hi = t;
+    }
+    tmin = lo;
+    tmax = hi;
+  } else {
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int64_t t = (xs[i] - mx) * out->dir_x_q14 + (ys[i] - my) * out->dir_y_q14;
+      if (i == 0 || t < tmin) tmin = t;
+      if (i == 0 || t > tmax) tmax = t;
+    }
   }
   out->x0_q4 = static_cast<std::int32_t>(mx + div_round(tmin * out->dir_x_q14, kOneQ14 * kOneQ14));
   out->y0_q4 = static_cast<std::int32_t>(my + div_round(tmin * out->dir_y_q14, kOneQ14 * kOneQ14));
