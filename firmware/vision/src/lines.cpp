@@ -266,45 +266,58 @@ struct Across {
 
 // Walks from the pixel centre (fx, fy) (Q16) along +/- the step over paint (white, unknown, or
 // carpet-labelled and brighter than the carpet), at most max_px pixels; true when it ends on
-// carpet inside the image, with (*ex, *ey) the last paint pixel.
+// carpet inside the image, with (*ex, *ey) the last paint pixel. Only a carpet pixel's Y
+// matters (it ends the walk unless brighter), so Y is read for those alone; a tag byte is never
+// read as Y for an unknown pixel since unknown is paint either way. The image is at most
+// kMaxWidth x kMaxHeight (checked by detect_lines): x << 16 < 2^31, so x < 0 or x >= width is
+// one unsigned comparison of the Q16 position.
 bool walk_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
-                 std::int32_t tag_end, std::int32_t g_q4, const LineParams& p, std::int32_t fx,
-                 std::int32_t fy, std::int32_t sx, std::int32_t sy, std::int32_t max_px,
-                 std::int32_t* ex, std::int32_t* ey) {
+                 std::int32_t g_q4, const LineParams& p, std::int32_t fx, std::int32_t fy,
+                 std::int32_t sx, std::int32_t sy, std::int32_t max_px, std::int32_t* ex,
+                 std::int32_t* ey) {
   const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
-  *ex = fx >> 16;
-  *ey = fy >> 16;
+  const std::int32_t contrast_pct = p.min_line_contrast_pct;
+  const auto x_end = static_cast<std::uint32_t>(img.width) << 16;
+  const auto y_end = static_cast<std::uint32_t>(img.height) << 16;
+  std::int32_t lx = fx >> 16, ly = fy >> 16;
+  bool on_carpet = false;
   for (std::int32_t k = 0; k <= max_px; ++k) {
     fx += sx;
     fy += sy;
-    if (fx < 0 || fy < 0 || (fx >> 16) >= img.width || (fy >> 16) >= img.height) return false;
+    if (static_cast<std::uint32_t>(fx) >= x_end || static_cast<std::uint32_t>(fy) >= y_end) break;
     const std::int32_t qx = fx >> 16, qy = fy >> 16;
     const std::uint8_t q = img.px[qy][qx];
-    const bool lit = luma != nullptr && (q != kUnknown || qy != img.height - 1 || qx >= tag_end) &&
-                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4,
-                              p.min_line_contrast_pct);
-    if (q == kGreen && !lit) return true;
-    if (q != kWhite && q != kUnknown && q != kGreen) return false;
-    *ex = qx;
-    *ey = qy;
+    if (q == kGreen) {
+      if (luma == nullptr ||
+          !brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4, contrast_pct)) {
+        on_carpet = true;
+        break;
+      }
+    } else if (q != kWhite && q != kUnknown) {
+      break;
+    }
+    lx = qx;
+    ly = qy;
   }
-  return false;
+  *ex = lx;
+  *ey = ly;
+  return on_carpet;
 }
 
 // The chord across through (mx, my) (Q16): walked both ways (walk_across); true when both ends
 // lie on carpet inside the image, with (*cx, *cy) and (*dx, *dy) its last paint pixels.
 bool chord_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
-                  std::int32_t tag_end, std::int32_t g_q4, const LineParams& p, const Across& ac,
+                  std::int32_t g_q4, const LineParams& p, const Across& ac,
                   std::int32_t mx, std::int32_t my, std::int32_t max_px, std::int32_t* cx,
                   std::int32_t* cy, std::int32_t* dx, std::int32_t* dy) {
-  return walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y, max_px,
+  return walk_across(img, luma, stride, g_q4, p, mx, my, ac.step_x, ac.step_y, max_px,
                      dx, dy) &&
-         walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y, max_px,
+         walk_across(img, luma, stride, g_q4, p, mx, my, -ac.step_x, -ac.step_y, max_px,
                      cx, cy);
 }
 
 bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
-                             std::int32_t stride, std::int32_t tag_end, std::int32_t g_q4,
+                             std::int32_t stride, std::int32_t g_q4,
                              const RayPlane& rp, const Across& ac, std::int32_t x0,
                              std::int32_t y0, std::int32_t x1, std::int32_t y1,
                              const RunFloor& rf, const LineParams& p) {
@@ -316,7 +329,7 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
   const std::int32_t run_px = (x1 > x0 ? x1 - x0 : x0 - x1) + (y1 > y0 ? y1 - y0 : y0 - y1) + 1;
   const std::int32_t reach = 2 * run_px < p.max_line_width_px ? 2 * run_px : p.max_line_width_px;
   std::int32_t cx, cy, dx, dy;
-  if (!chord_across(img, luma, stride, tag_end, g_q4, p, ac, mx, my, reach, &cx, &cy, &dx, &dy))
+  if (!chord_across(img, luma, stride, g_q4, p, ac, mx, my, reach, &cx, &cy, &dx, &dy))
     return false;
   std::int64_t gcx, gcy, gdx, gdy;
   if (!floor_point(rp, cx, cy, &gcx, &gcy) || !floor_point(rp, dx, dy, &gdx, &gdy))
@@ -446,7 +459,7 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   const std::int32_t x0 = start.fx >> 16, y0 = start.fy >> 16;
   const std::int32_t mx = (x0 + r.last_x) * 32768 + 32768, my = (y0 + r.last_y) * 32768 + 32768;
   std::int32_t cx, cy, dx, dy;
-  if (!chord_across(img, nullptr, 0, 0, 0, p, ac, mx, my, p.max_line_width_px, &cx, &cy, &dx,
+  if (!chord_across(img, nullptr, 0, 0, p, ac, mx, my, p.max_line_width_px, &cx, &cy, &dx,
                     &dy))
     return false;
   // The chord's ends and, for the footprint, the green pixel beyond its far end.
@@ -849,7 +862,7 @@ std::int32_t div_round32(std::int32_t n, std::int32_t d) {
 // Narrows [lo, hi] to the steps k with 0 <= c0 + k * d <= limit (Q16 positions). The scan line's
 // reference point lies within half the image diagonal of the centre (|c0| < 2^26) and |d| <= 2^16,
 // so 32-bit division suffices (64-bit division is a library call on the 32-bit CPU).
-void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_t* lo,
+__attribute__((always_inline)) inline void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_t* lo,
                 std::int32_t* hi) {
   if (d == 0) {
     if (c0 < 0 || c0 > limit) *hi = *lo - 1;
@@ -1039,7 +1052,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
           ((width = run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p,
                                        &floor)) == 1 ||
-           (width < 0 && crossing_has_line_width(img, luma, stride, tag_end, r.green_y_q4, rays,
+           (width < 0 && crossing_has_line_width(img, luma, stride, r.green_y_q4, rays,
                                                  across, x, y, last_x, last_y, floor, p)))) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
