@@ -86,6 +86,19 @@ inline std::int32_t ray_at(const RayPlane& rp, int i, std::int32_t x, std::int32
   return rp.base[i] + x * rp.per_x[i] + y * rp.per_y[i];
 }
 
+// The bounds max(|a|, |b|) <= floor(sqrt(a^2 + b^2)) <= max + min / 2 (sqrt(M^2 + m^2) <= M +
+// m^2 / 2M <= M + m / 2 for m <= M; the root and M are integers): a test monotone in the root
+// (true for a root stays true for any larger one) is decided at the bounds when they agree, and
+// at the exact root only when they do not. |a|, |b| < 2^62.
+struct RootBounds {
+  std::int64_t lo, hi;
+};
+inline RootBounds root_bounds(std::int64_t a, std::int64_t b) {
+  if (a < 0) a = -a;
+  if (b < 0) b = -b;
+  return a > b ? RootBounds{a, a + b / 2} : RootBounds{b, b + a / 2};
+}
+
 // |(a, b)| <= c for a, b, c >= 0 below 2^62, compared squared after a common shift.
 // max(a, b) <= |(a, b)| <= a + b and <= 1.5 max(a, b) decide most cases without squares.
 bool within(std::int64_t a, std::int64_t b, std::int64_t c) {
@@ -208,14 +221,24 @@ int run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t 
     if (rx > kLimDmm || rx < -kLimDmm || ry > kLimDmm || ry < -kLimDmm || bxd > kLimDmm ||
         bxd < -kLimDmm || byd > kLimDmm || byd < -kLimDmm)
       return 0;
+    // run <= 2 w + 2 px, px the footprint: decided at its bounds (root_bounds) when they agree
+    // (footprints up to 1.5 x 2^29 dmm there: allowed below 2^31, squared below 2^62).
+    const std::int64_t run2_dmm2 = rx * rx + ry * ry;
+    const std::int64_t line2_dmm =
+        10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm;
+    const auto fits = [run2_dmm2, line2_dmm](std::int64_t px_dmm) {
+      const std::int64_t allowed_dmm = line2_dmm + 2 * px_dmm;
+      return run2_dmm2 <= allowed_dmm * allowed_dmm;
+    };
+    const RootBounds px = root_bounds(bxd, byd);
+    if (fits(px.lo)) return 1;
+    if (!fits(px.hi)) return -1;
     // A pixel's footprint is below 6.5 m (2^32 dmm^2) but at the horizon: the 32-bit root then.
     const std::uint64_t px2_dmm2 = static_cast<std::uint64_t>(bxd * bxd + byd * byd);
     const std::int64_t px_dmm = static_cast<std::int64_t>(
         px2_dmm2 <= 0xffffffffu ? fx::isqrt32(static_cast<std::uint32_t>(px2_dmm2))
                                 : isqrt64(px2_dmm2));
-    const std::int64_t allowed_dmm =
-        10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * px_dmm;
-    return rx * rx + ry * ry <= allowed_dmm * allowed_dmm ? 1 : -1;
+    return fits(px_dmm) ? 1 : -1;
   }
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
   // such a run is no painted line anyway.
