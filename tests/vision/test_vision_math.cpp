@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "firmware/vision/vision_math.h"
 #include "test_support/golden.h"
@@ -55,6 +56,43 @@ TEST(VisionMath, IsqrtIsExact) {
     }
   }
   EXPECT_EQ(isqrt64(0xffffffffffffffffull), 0xffffffffu);
+}
+
+TEST(VisionMath, DivRoundFitIsDivRound) {
+  // The 32-bit path against div_round at and around its bounds (2^30) and at the ties, for both
+  // signs of both operands, then pseudo-random operands of every size (the 64-bit path).
+  const std::int64_t edge = std::int64_t{1} << 30;
+  std::vector<std::int64_t> ns = {0, 1, 2, 3, 5, 7, 10, 15, 16384, 99999, edge - 2, edge - 1,
+                                  edge, edge + 1, std::int64_t{1} << 40, INT64_MAX / 4};
+  std::vector<std::int64_t> ds = {1, 2, 3, 10, 3181, 3205, 16384, edge - 1, edge, edge + 1};
+  const auto with_signs = [](std::vector<std::int64_t>& v) {
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (v[i] != 0) v.push_back(-v[i]);
+  };
+  with_signs(ns);
+  with_signs(ds);
+  std::uint64_t x = 0x9e3779b97f4a7c15ull;
+  for (int i = 0; i < 20000; ++i) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    const int bits = static_cast<int>(x % 40) + 1;
+    const auto v = static_cast<std::int64_t>(x >> 24) % (std::int64_t{1} << bits);
+    ns.push_back((x & 1) != 0 ? -v : v);
+  }
+  int fit = 0;
+  for (const std::int64_t n : ns)
+    for (const std::int64_t d : ds) {
+      ASSERT_EQ(div_round_fit(n, d), div_round(n, d)) << n << " / " << d;
+      fit += n > -edge && n < edge && d > -edge && d < edge;
+    }
+  EXPECT_GT(fit, 100000);  // most cases took the 32-bit path
+  // Ties round away from zero on both paths.
+  EXPECT_EQ(div_round_fit(5, 2), 3);
+  EXPECT_EQ(div_round_fit(-5, 2), -3);
+  EXPECT_EQ(div_round_fit(5, -2), -3);
+  EXPECT_EQ(div_round_fit(edge * 4 + 2, 4), edge + 1);
 }
 
 }  // namespace

@@ -50,10 +50,12 @@ void mat_vec(const Mat m, const std::int32_t v[3], std::int32_t out[3]) {
 }
 
 // Camera-frame ray (x right, y down, z forward) of a pixel, in the head's axes (forward, left, up),
-// Q14 with forward = 1.
+// Q14 with forward = 1. Pixels within 2^16 Q4 of the centre divide in 32 bits (div_round_fit).
 void head_ray(const CameraModel& m, std::int32_t u_q4, std::int32_t v_q4, std::int32_t h[3]) {
-  const std::int64_t xr = div_round(static_cast<std::int64_t>(u_q4 - m.cx_q4) * kOneQ14, m.fx_q4);
-  const std::int64_t yd = div_round(static_cast<std::int64_t>(v_q4 - m.cy_q4) * kOneQ14, m.fy_q4);
+  const std::int64_t xr =
+      div_round_fit(static_cast<std::int64_t>(u_q4 - m.cx_q4) * kOneQ14, m.fx_q4);
+  const std::int64_t yd =
+      div_round_fit(static_cast<std::int64_t>(v_q4 - m.cy_q4) * kOneQ14, m.fy_q4);
   h[0] = kOneQ14;
   h[1] = static_cast<std::int32_t>(-xr);
   h[2] = static_cast<std::int32_t>(-yd);
@@ -150,15 +152,16 @@ bool pixel_to_ground(const CameraFrame& cam, std::int32_t u_q4, std::int32_t v_q
   std::int32_t d[3];
   pixel_ray(cam, u_q4, v_q4, d);
   if (d[2] >= 0 || cam.pos_dmm[2] <= 0) return false;
-  // p = pos + t d with t = -pos_z / d_z; in 1/10 mm.
+  // p = pos + t d with t = -pos_z / d_z; in 1/10 mm. In 32 bits (div_round_fit) when the
+  // products and floor points fit (the ERS-7's camera height and ranges always do).
   const std::int64_t gx =
-      cam.pos_dmm[0] + div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[0], -d[2]);
+      cam.pos_dmm[0] + div_round_fit(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[0], -d[2]);
   const std::int64_t gy =
-      cam.pos_dmm[1] + div_round(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[1], -d[2]);
+      cam.pos_dmm[1] + div_round_fit(static_cast<std::int64_t>(cam.pos_dmm[2]) * d[1], -d[2]);
   const std::int64_t lim = static_cast<std::int64_t>(max_range_mm) * 10;
   if (gx > lim || gx < -lim || gy > lim || gy < -lim) return false;
-  *x_mm = static_cast<std::int32_t>(div_round(gx, 10));
-  *y_mm = static_cast<std::int32_t>(div_round(gy, 10));
+  *x_mm = static_cast<std::int32_t>(div_round_fit(gx, 10));
+  *y_mm = static_cast<std::int32_t>(div_round_fit(gy, 10));
   return true;
 }
 

@@ -33,6 +33,18 @@ constexpr std::int64_t div_round(std::int64_t n, std::int64_t d) {
   const std::int64_t q = (an + ad / 2) / ad;
   return neg ? -q : q;
 }
+// div_round(n, d) by one 32-bit division when |n|, |d| < 2^30 (then |n| + |d| / 2 < 2^31): the
+// same quotient, without the 64-bit division's library call on the 32-bit CPU; else div_round.
+constexpr std::int64_t div_round_fit(std::int64_t n, std::int64_t d) {
+  constexpr std::int64_t kFit = std::int64_t{1} << 30;
+  if (n > -kFit && n < kFit && d > -kFit && d < kFit && d != 0) {
+    const auto an = static_cast<std::uint32_t>(n < 0 ? -n : n);
+    const auto ad = static_cast<std::uint32_t>(d < 0 ? -d : d);
+    const auto q = static_cast<std::int64_t>((an + ad / 2) / ad);
+    return (n < 0) != (d < 0) ? -q : q;
+  }
+  return div_round(n, d);
+}
 
 }  // namespace aibo::vision
 
