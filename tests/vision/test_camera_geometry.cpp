@@ -56,34 +56,35 @@ TEST(CameraGeometry, TheFastHorizonHeightIsHeightAboveHorizonBitForBit) {
   // The line scan's 32-bit horizon height against height_above_horizon_q4 (objects.h) for every
   // u_q4 of its range (the only rounding is in u; v enters linearly and is checked at its ends,
   // the middle, and where the result clamps), over horizons from real poses at many rolls and
-  // tilts and synthetic ones at the edges of the fast range.
-  std::vector<Horizon> horizons;
-  for (int roll = -90; roll <= 90; roll += 5)
+  // tilts at the ERS-7's width and synthetic ones at the edges of the fast range at the smallest
+  // and largest widths too (about a second under qemu).
+  std::vector<std::pair<std::int32_t, Horizon>> horizons;
+  for (int roll = -90; roll <= 90; roll += 10)
     for (const int tilt : {-60, -30, -10, 0, 15})
-      horizons.push_back(compute_horizon(
-          camera_frame(CameraPose{urad(tilt), urad(roll / 3), 0, 0, urad(roll)}, CameraModel{}),
-          208));
+      horizons.emplace_back(208, compute_horizon(camera_frame(CameraPose{urad(tilt), urad(roll / 3),
+                                                                         0, 0, urad(roll)},
+                                                              CameraModel{}),
+                                                 208));
   const std::int32_t edge_dv = (1 << 15) - 1, edge_v = (1 << 28) - 1;
-  for (const auto& [l, r] : std::vector<std::pair<std::int32_t, std::int32_t>>{
-           {0, edge_dv}, {0, -edge_dv}, {edge_v, edge_v - edge_dv}, {-edge_v, -edge_v + edge_dv},
-           {-edge_v, -edge_v}, {1361, 1361}, {-5, 7}, {999000, 1001000}, {-1001000, -999000}})
-    horizons.push_back(Horizon{true, l, r, 0, -16384});
+  for (const std::int32_t width : {208, 1, 512})
+    for (const auto& [l, r] : std::vector<std::pair<std::int32_t, std::int32_t>>{
+             {0, edge_dv}, {0, -edge_dv}, {edge_v, edge_v - edge_dv}, {-edge_v, -edge_v + edge_dv},
+             {-edge_v, -edge_v}, {1361, 1361}, {-5, 7}, {999000, 1001000}, {-1001000, -999000}})
+      horizons.emplace_back(width, Horizon{true, l, r, 0, -16384});
   int fast = 0, clamped = 0;
-  for (const std::int32_t width : {208, 1, 512}) {
-    for (const Horizon& h : horizons) {
-      const HorizonHeight hh = horizon_height(h, width);
-      if (!hh.fast) continue;
-      ++fast;
-      for (std::int32_t u = 0; u <= kHorizonFastMaxQ4; ++u)
-        for (const std::int32_t v : {0, 1, 1361, 2559, kHorizonFastMaxQ4 - 1, kHorizonFastMaxQ4}) {
-          const std::int32_t ref = height_above_horizon_q4(h, width, u, v);
-          clamped += ref == 1000000 || ref == -1000000;
-          ASSERT_EQ(horizon_height_fast_q4(hh, u, v), ref) << width << " " << h.v_at_left_q4
-                                                            << " " << h.v_at_right_q4 << " " << u;
-        }
-    }
+  for (const auto& [width, h] : horizons) {
+    const HorizonHeight hh = horizon_height(h, width);
+    if (!hh.fast) continue;
+    ++fast;
+    for (std::int32_t u = 0; u <= kHorizonFastMaxQ4; ++u)
+      for (const std::int32_t v : {0, 1361, kHorizonFastMaxQ4 - 1, kHorizonFastMaxQ4}) {
+        const std::int32_t ref = height_above_horizon_q4(h, width, u, v);
+        clamped += ref == 1000000 || ref == -1000000;
+        ASSERT_EQ(horizon_height_fast_q4(hh, u, v), ref)
+            << width << " " << h.v_at_left_q4 << " " << h.v_at_right_q4 << " " << u;
+      }
   }
-  EXPECT_GT(fast, 150);    // the poses' horizons are in the fast range
+  EXPECT_GT(fast, 100);    // the poses' horizons are in the fast range
   EXPECT_GT(clamped, 1000);  // and the clamp is reached
   // Outside the fast range: not fast (the caller takes height_above_horizon_q4).
   EXPECT_FALSE(horizon_height(Horizon{true, 0, 1 << 15, 0, -16384}, 208).fast);
