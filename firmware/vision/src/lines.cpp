@@ -38,11 +38,16 @@ struct Chains {
 // floor-width test. Usable (ok) when every component stays below 2^22 over the image, the camera
 // height is at most 2^16 dmm (6.5 m), its floor position within 2^24 dmm, and the line width at
 // most 2 x kFastLineWidthMm wide (line_width_mm x line_width_factor): then every product in
-// fast_line_width below fits 64 bits.
+// fast_line_width below fits 64 bits. The position is kept in 32 bits (it is below 2^24 dmm) so
+// that its products with ray components are single 32 x 32 -> 64-bit multiplications, as are
+// those with the range limit when it is below 2^31 dmm (lim_32 true; any ERS-7 range is).
 struct RayPlane {
   bool ok;
+  bool lim_32;
   std::int32_t base[3], per_x[3], per_y[3];
-  std::int64_t pos_x, pos_y, pos_z;  // dmm
+  std::int32_t pos_x, pos_y, pos_z;  // dmm
+  std::int32_t width_dmm;            // 10 x line_width_factor x line_width_mm, below 2^17
+  std::int64_t lim_dmm;              // max_ground_range_mm x 10, the floor points' range
 };
 
 constexpr std::int32_t kRayLimitQ18 = 1 << 22;
@@ -75,12 +80,28 @@ RayPlane ray_plane(const CameraFrame& cam, std::int32_t w, std::int32_t h, const
   rp.pos_x = cam.pos_dmm[0];
   rp.pos_y = cam.pos_dmm[1];
   rp.pos_z = cam.pos_dmm[2];
+  rp.width_dmm = 10 * p.line_width_factor * p.line_width_mm;
+  rp.lim_dmm = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
+  rp.lim_32 = rp.lim_dmm <= INT32_MAX && rp.lim_dmm >= INT32_MIN;
   return rp;
 }
 
 // Components of the ray plane at (x, y): within the corner bounds, so 32-bit.
 inline std::int32_t ray_at(const RayPlane& rp, int i, std::int32_t x, std::int32_t y) {
   return rp.base[i] + x * rp.per_x[i] + y * rp.per_y[i];
+}
+
+// The bounds max(|a|, |b|) <= floor(sqrt(a^2 + b^2)) <= max + min / 2 (sqrt(M^2 + m^2) <= M +
+// m^2 / 2M <= M + m / 2 for m <= M; the root and M are integers): a test monotone in the root
+// (true for a root stays true for any larger one) is decided at the bounds when they agree, and
+// at the exact root only when they do not. |a|, |b| < 2^62.
+struct RootBounds {
+  std::int64_t lo, hi;
+};
+inline RootBounds root_bounds(std::int64_t a, std::int64_t b) {
+  if (a < 0) a = -a;
+  if (b < 0) b = -b;
+  return a > b ? RootBounds{a, a + b / 2} : RootBounds{b, b + a / 2};
 }
 
 // |(a, b)| <= c for a, b, c >= 0 below 2^62, compared squared after a common shift.
@@ -105,28 +126,39 @@ bool within(std::int64_t a, std::int64_t b, std::int64_t c) {
 }
 
 // Floor point of pixel (x, y) in dmm from the ray plane, with one division (pixel_to_ground
-// takes seven): pos + pos_z d / a. false: no floor point within max_range_dmm (as
+// takes seven): pos + pos_z d / a. false: no floor point within rp.lim_dmm (as
 // pixel_to_ground). pos_z << 20 < 2^36, a >= 1: t < 2^36; |d| t < 2^58.
-bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_t max_range_dmm,
-                 std::int64_t* gx, std::int64_t* gy) {
-  const std::int64_t a = -static_cast<std::int64_t>(ray_at(rp, 2, x, y));
+bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_t* gx,
+                 std::int64_t* gy) {
+  const std::int32_t a = -ray_at(rp, 2, x, y);
   if (a <= 0) return false;
-  // A camera below 2^12 dmm (409 mm: the ERS-7's is at most ~300 mm) keeps pos_z << 20 in 32
-  // bits, and a < 2^22: the same quotient by one 32-bit division (the 64-bit one is a library
-  // call on the 32-bit CPU, ~100 instructions).
-  const std::int64_t t =
-      rp.pos_z < (1 << 12)
-          ? static_cast<std::int64_t>(static_cast<std::uint32_t>(rp.pos_z << 20) /
-                                      static_cast<std::uint32_t>(a))
-          : (rp.pos_z << 20) / a;
-  const auto scaled = [t](std::int64_t d) {
-    const std::int64_t v = d * t;
-    return v < 0 ? -((-v) >> 20) : v >> 20;
-  };
-  *gx = rp.pos_x + scaled(ray_at(rp, 0, x, y));
-  *gy = rp.pos_y + scaled(ray_at(rp, 1, x, y));
-  return *gx <= max_range_dmm && *gx >= -max_range_dmm && *gy <= max_range_dmm &&
-         *gy >= -max_range_dmm;
+  const std::int32_t dx = ray_at(rp, 0, x, y), dy = ray_at(rp, 1, x, y);
+  if (rp.pos_z < (1 << 12)) {
+    // A camera below 2^12 dmm (409 mm: the ERS-7's is at most ~300 mm) keeps pos_z << 20 in 32
+    // bits, and a < 2^22: the same quotient by one 32-bit division (the 64-bit one is a library
+    // call on the 32-bit CPU, ~100 instructions). Then t < 2^32 and d t = sign(d) |d| t, one
+    // unsigned 32 x 32 -> 64-bit multiplication (|d| t < 2^54), shifted as its magnitude: the
+    // same truncation towards zero as below.
+    const std::uint32_t t =
+        (static_cast<std::uint32_t>(rp.pos_z) << 20) / static_cast<std::uint32_t>(a);
+    const auto scaled = [t](std::int32_t d) {
+      const auto m = static_cast<std::int64_t>(
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(d < 0 ? -d : d)) * t) >> 20);
+      return d < 0 ? -m : m;
+    };
+    *gx = rp.pos_x + scaled(dx);
+    *gy = rp.pos_y + scaled(dy);
+  } else {
+    const std::int64_t t = (static_cast<std::int64_t>(rp.pos_z) << 20) / a;
+    const auto scaled = [t](std::int64_t d) {
+      const std::int64_t v = d * t;
+      return v < 0 ? -((-v) >> 20) : v >> 20;
+    };
+    *gx = rp.pos_x + scaled(dx);
+    *gy = rp.pos_y + scaled(dy);
+  }
+  const std::int64_t lim = rp.lim_dmm;
+  return *gx <= lim && *gx >= -lim && *gy <= lim && *gy >= -lim;
 }
 
 // 1: the ends (x0, y0) and (x1, y1) project onto the floor within range and at most twice the
@@ -134,25 +166,30 @@ bool floor_point(const RayPlane& rp, std::int32_t x, std::int32_t y, std::int64_
 // (the caller tries the blur allowance). The floor point of ray d is pos + pos_z d / a with
 // a = -d_z > 0, so the two ends are pos_z (d1 a0 - d0 a1) / (a0 a1) apart: compared without a
 // division. Bounds (see RayPlane): d < 2^22, so D < 2^45, pos_z D < 2^61, L a0 a1 < 2^61.
+// The products are formed from 32-bit factors (one multiplication each on the 32-bit CPU, where
+// a 64 x 64-bit product takes three) with the same exact values.
 int fast_line_width(const RayPlane& rp, std::int32_t x0, std::int32_t y0, std::int32_t x1,
-                    std::int32_t y1, const LineParams& p) {
-  const std::int64_t a0 = -static_cast<std::int64_t>(ray_at(rp, 2, x0, y0));
-  const std::int64_t a1 = -static_cast<std::int64_t>(ray_at(rp, 2, x1, y1));
+                    std::int32_t y1) {
+  const std::int32_t a0 = -ray_at(rp, 2, x0, y0);
+  const std::int32_t a1 = -ray_at(rp, 2, x1, y1);
   if (a0 <= 0 || a1 <= 0) return 0;
-  const std::int64_t dx0 = ray_at(rp, 0, x0, y0), dy0 = ray_at(rp, 1, x0, y0);
-  const std::int64_t dx1 = ray_at(rp, 0, x1, y1), dy1 = ray_at(rp, 1, x1, y1);
+  const std::int32_t dx0 = ray_at(rp, 0, x0, y0), dy0 = ray_at(rp, 1, x0, y0);
+  const std::int32_t dx1 = ray_at(rp, 0, x1, y1), dy1 = ray_at(rp, 1, x1, y1);
+  const auto mul = [](std::int32_t u, std::int32_t v) { return static_cast<std::int64_t>(u) * v; };
   // Range, as pixel_to_ground: |pos + pos_z d / a| <= lim on each axis, times a (> 0).
-  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-  const auto in_range = [&](std::int64_t dx, std::int64_t dy, std::int64_t a) {
-    const std::int64_t gx = rp.pos_x * a + rp.pos_z * dx, gy = rp.pos_y * a + rp.pos_z * dy;
-    return gx <= lim * a && gx >= -lim * a && gy <= lim * a && gy >= -lim * a;
+  const auto in_range = [&](std::int32_t dx, std::int32_t dy, std::int32_t a) {
+    const std::int64_t gx = mul(rp.pos_x, a) + mul(rp.pos_z, dx);
+    const std::int64_t gy = mul(rp.pos_y, a) + mul(rp.pos_z, dy);
+    const std::int64_t la =
+        rp.lim_32 ? mul(static_cast<std::int32_t>(rp.lim_dmm), a) : rp.lim_dmm * a;
+    return gx <= la && gx >= -la && gy <= la && gy >= -la;
   };
   if (!in_range(dx0, dy0, a0) || !in_range(dx1, dy1, a1)) return 0;
-  std::int64_t ex = (dx1 * a0 - dx0 * a1) * rp.pos_z, ey = (dy1 * a0 - dy0 * a1) * rp.pos_z;
+  std::int64_t ex = (mul(dx1, a0) - mul(dx0, a1)) * rp.pos_z;
+  std::int64_t ey = (mul(dy1, a0) - mul(dy0, a1)) * rp.pos_z;
   if (ex < 0) ex = -ex;
   if (ey < 0) ey = -ey;
-  const std::int64_t allowed =
-      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm * a0 * a1;
+  const std::int64_t allowed = mul(rp.width_dmm, a0) * a1;
   return within(ex, ey, allowed) ? 1 : -1;
 }
 
@@ -174,13 +211,11 @@ int run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t 
                        std::int32_t y0, std::int32_t x1, std::int32_t y1, std::int32_t bx,
                        std::int32_t by, const LineParams& p, RunFloor* rf) {
   if (rp.ok) {
-    const int fast = fast_line_width(rp, x0, y0, x1, y1, p);
+    const int fast = fast_line_width(rp, x0, y0, x1, y1);
     if (fast >= 0) return fast;
     // Wider than two line widths: the blur allowance, in dmm from the same rays.
-    const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
-    if (!floor_point(rp, x0, y0, lim, &rf->ax, &rf->ay) ||
-        !floor_point(rp, x1, y1, lim, &rf->ex, &rf->ey) ||
-        !floor_point(rp, bx, by, lim, &rf->bgx, &rf->bgy))
+    if (!floor_point(rp, x0, y0, &rf->ax, &rf->ay) || !floor_point(rp, x1, y1, &rf->ex, &rf->ey) ||
+        !floor_point(rp, bx, by, &rf->bgx, &rf->bgy))
       return 0;
     const std::int64_t ax = rf->ax, ay = rf->ay, ex = rf->ex, ey = rf->ey;
     const std::int64_t bgx = rf->bgx, bgy = rf->bgy;
@@ -191,14 +226,24 @@ int run_has_line_width(const CameraFrame& cam, const RayPlane& rp, std::int32_t 
     if (rx > kLimDmm || rx < -kLimDmm || ry > kLimDmm || ry < -kLimDmm || bxd > kLimDmm ||
         bxd < -kLimDmm || byd > kLimDmm || byd < -kLimDmm)
       return 0;
+    // run <= 2 w + 2 px, px the footprint: decided at its bounds (root_bounds) when they agree
+    // (footprints up to 1.5 x 2^29 dmm there: allowed below 2^31, squared below 2^62).
+    const std::int64_t run2_dmm2 = rx * rx + ry * ry;
+    const std::int64_t line2_dmm =
+        10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm;
+    const auto fits = [run2_dmm2, line2_dmm](std::int64_t px_dmm) {
+      const std::int64_t allowed_dmm = line2_dmm + 2 * px_dmm;
+      return run2_dmm2 <= allowed_dmm * allowed_dmm;
+    };
+    const RootBounds px = root_bounds(bxd, byd);
+    if (fits(px.lo)) return 1;
+    if (!fits(px.hi)) return -1;
     // A pixel's footprint is below 6.5 m (2^32 dmm^2) but at the horizon: the 32-bit root then.
     const std::uint64_t px2_dmm2 = static_cast<std::uint64_t>(bxd * bxd + byd * byd);
     const std::int64_t px_dmm = static_cast<std::int64_t>(
         px2_dmm2 <= 0xffffffffu ? fx::isqrt32(static_cast<std::uint32_t>(px2_dmm2))
                                 : isqrt64(px2_dmm2));
-    const std::int64_t allowed_dmm =
-        10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * px_dmm;
-    return rx * rx + ry * ry <= allowed_dmm * allowed_dmm ? 1 : -1;
+    return fits(px_dmm) ? 1 : -1;
   }
   // Beyond 2^28 mm (only with an absurd max_ground_range_mm) the squares below could overflow:
   // such a run is no painted line anyway.
@@ -249,45 +294,58 @@ struct Across {
 
 // Walks from the pixel centre (fx, fy) (Q16) along +/- the step over paint (white, unknown, or
 // carpet-labelled and brighter than the carpet), at most max_px pixels; true when it ends on
-// carpet inside the image, with (*ex, *ey) the last paint pixel.
+// carpet inside the image, with (*ex, *ey) the last paint pixel. Only a carpet pixel's Y
+// matters (it ends the walk unless brighter), so Y is read for those alone; a tag byte is never
+// read as Y for an unknown pixel since unknown is paint either way. The image is at most
+// kMaxWidth x kMaxHeight (checked by detect_lines): x << 16 < 2^31, so x < 0 or x >= width is
+// one unsigned comparison of the Q16 position.
 bool walk_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
-                 std::int32_t tag_end, std::int32_t g_q4, const LineParams& p, std::int32_t fx,
-                 std::int32_t fy, std::int32_t sx, std::int32_t sy, std::int32_t max_px,
-                 std::int32_t* ex, std::int32_t* ey) {
+                 std::int32_t g_q4, const LineParams& p, std::int32_t fx, std::int32_t fy,
+                 std::int32_t sx, std::int32_t sy, std::int32_t max_px, std::int32_t* ex,
+                 std::int32_t* ey) {
   const std::int32_t contrast_q4 = p.min_line_contrast_y * 16;
-  *ex = fx >> 16;
-  *ey = fy >> 16;
+  const std::int32_t contrast_pct = p.min_line_contrast_pct;
+  const auto x_end = static_cast<std::uint32_t>(img.width) << 16;
+  const auto y_end = static_cast<std::uint32_t>(img.height) << 16;
+  std::int32_t lx = fx >> 16, ly = fy >> 16;
+  bool on_carpet = false;
   for (std::int32_t k = 0; k <= max_px; ++k) {
     fx += sx;
     fy += sy;
-    if (fx < 0 || fy < 0 || (fx >> 16) >= img.width || (fy >> 16) >= img.height) return false;
+    if (static_cast<std::uint32_t>(fx) >= x_end || static_cast<std::uint32_t>(fy) >= y_end) break;
     const std::int32_t qx = fx >> 16, qy = fy >> 16;
     const std::uint8_t q = img.px[qy][qx];
-    const bool lit = luma != nullptr && (q != kUnknown || qy != img.height - 1 || qx >= tag_end) &&
-                     brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4,
-                              p.min_line_contrast_pct);
-    if (q == kGreen && !lit) return true;
-    if (q != kWhite && q != kUnknown && q != kGreen) return false;
-    *ex = qx;
-    *ey = qy;
+    if (q == kGreen) {
+      if (luma == nullptr ||
+          !brighter(luma[qy * stride + qx] * 16, g_q4, contrast_q4, contrast_pct)) {
+        on_carpet = true;
+        break;
+      }
+    } else if (q != kWhite && q != kUnknown) {
+      break;
+    }
+    lx = qx;
+    ly = qy;
   }
-  return false;
+  *ex = lx;
+  *ey = ly;
+  return on_carpet;
 }
 
 // The chord across through (mx, my) (Q16): walked both ways (walk_across); true when both ends
 // lie on carpet inside the image, with (*cx, *cy) and (*dx, *dy) its last paint pixels.
 bool chord_across(const LabelImage& img, const std::uint8_t* luma, std::int32_t stride,
-                  std::int32_t tag_end, std::int32_t g_q4, const LineParams& p, const Across& ac,
+                  std::int32_t g_q4, const LineParams& p, const Across& ac,
                   std::int32_t mx, std::int32_t my, std::int32_t max_px, std::int32_t* cx,
                   std::int32_t* cy, std::int32_t* dx, std::int32_t* dy) {
-  return walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, ac.step_x, ac.step_y, max_px,
+  return walk_across(img, luma, stride, g_q4, p, mx, my, ac.step_x, ac.step_y, max_px,
                      dx, dy) &&
-         walk_across(img, luma, stride, tag_end, g_q4, p, mx, my, -ac.step_x, -ac.step_y, max_px,
+         walk_across(img, luma, stride, g_q4, p, mx, my, -ac.step_x, -ac.step_y, max_px,
                      cx, cy);
 }
 
 bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
-                             std::int32_t stride, std::int32_t tag_end, std::int32_t g_q4,
+                             std::int32_t stride, std::int32_t g_q4,
                              const RayPlane& rp, const Across& ac, std::int32_t x0,
                              std::int32_t y0, std::int32_t x1, std::int32_t y1,
                              const RunFloor& rf, const LineParams& p) {
@@ -299,11 +357,10 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
   const std::int32_t run_px = (x1 > x0 ? x1 - x0 : x0 - x1) + (y1 > y0 ? y1 - y0 : y0 - y1) + 1;
   const std::int32_t reach = 2 * run_px < p.max_line_width_px ? 2 * run_px : p.max_line_width_px;
   std::int32_t cx, cy, dx, dy;
-  if (!chord_across(img, luma, stride, tag_end, g_q4, p, ac, mx, my, reach, &cx, &cy, &dx, &dy))
+  if (!chord_across(img, luma, stride, g_q4, p, ac, mx, my, reach, &cx, &cy, &dx, &dy))
     return false;
-  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
   std::int64_t gcx, gcy, gdx, gdy;
-  if (!floor_point(rp, cx, cy, lim, &gcx, &gcy) || !floor_point(rp, dx, dy, lim, &gdx, &gdy))
+  if (!floor_point(rp, cx, cy, &gcx, &gcy) || !floor_point(rp, dx, dy, &gdx, &gdy))
     return false;
   const std::int64_t ax = rf.ax, ay = rf.ay, ex = rf.ex, ey = rf.ey, bgx = rf.bgx, bgy = rf.bgy;
   // Chords or a footprint of 2^15 dmm (3.3 m) or more on the floor belong to no painted line
@@ -430,17 +487,16 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   const std::int32_t x0 = start.fx >> 16, y0 = start.fy >> 16;
   const std::int32_t mx = (x0 + r.last_x) * 32768 + 32768, my = (y0 + r.last_y) * 32768 + 32768;
   std::int32_t cx, cy, dx, dy;
-  if (!chord_across(img, nullptr, 0, 0, 0, p, ac, mx, my, p.max_line_width_px, &cx, &cy, &dx,
+  if (!chord_across(img, nullptr, 0, 0, p, ac, mx, my, p.max_line_width_px, &cx, &cy, &dx,
                     &dy))
     return false;
   // The chord's ends and, for the footprint, the green pixel beyond its far end.
   const std::int32_t fx = ((dx * 65536 + 32768) + ac.step_x) >> 16;
   const std::int32_t fy = ((dy * 65536 + 32768) + ac.step_y) >> 16;
   if (fx < 0 || fy < 0 || fx >= img.width || fy >= img.height) return false;
-  const std::int64_t lim = static_cast<std::int64_t>(p.max_ground_range_mm) * 10;
   std::int64_t ax, ay, bx, by, gx, gy;
-  if (!floor_point(rp, cx, cy, lim, &ax, &ay) || !floor_point(rp, dx, dy, lim, &bx, &by) ||
-      !floor_point(rp, fx, fy, lim, &gx, &gy))
+  if (!floor_point(rp, cx, cy, &ax, &ay) || !floor_point(rp, dx, dy, &bx, &by) ||
+      !floor_point(rp, fx, fy, &gx, &gy))
     return false;
   // A chord or footprint of 2^15 dmm (3.3 m) or more on the floor is no painted line seen
   // clearly: refused, so that the squares below stay under 2^31.
@@ -783,11 +839,20 @@ bool near_segment(const FieldLine& l, std::int64_t x, std::int64_t y, std::int64
 
 bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, FieldLine* out) {
   if (n < 2) return false;
-  std::int64_t sx = 0, sy = 0;
+  // Image coordinates (|x|, |y| below 2^14, Q4: any image up to 1024 px) and at most 2^15 points
+  // (small) keep the sums below 2^29, the centred coordinates below 2^15 and their products below
+  // 2^30 in 32 bits: 32-bit additions and multiplications (a 64 x 64-bit product takes three
+  // multiplications on the 32-bit CPU) with the same exact values as the general path. The sums
+  // are formed unsigned (wrapping is defined) and are exact when small; spread collects the
+  // coordinates offset by 2^14, all below 2^15 exactly when every coordinate is in range.
+  std::uint32_t usx = 0, usy = 0, spread = 0;
   for (std::int32_t i = 0; i < n; ++i) {
-    sx += xs[i];
-    sy += ys[i];
+    const auto ux = static_cast<std::uint32_t>(xs[i]), uy = static_cast<std::uint32_t>(ys[i]);
+    usx += ux;
+    usy += uy;
+    spread |= (ux + (1u << 14)) | (uy + (1u << 14));
   }
+  const bool small = n <= (1 << 15) && spread < (1u << 15);
   // div_round by n, in 32 bits when the sum fits (always for image coordinates: |sum| < 2^21),
   // which is one divu instead of a 64-bit library division on the 32-bit CPU.
   const auto mean_of = [n](std::int64_t sum) {
@@ -797,14 +862,36 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
     const std::int32_t q = ((s32 < 0 ? -s32 : s32) + n / 2) / n;
     return static_cast<std::int64_t>(s32 < 0 ? -q : q);
   };
-  const std::int64_t mx = mean_of(sx), my = mean_of(sy);
+  std::int64_t mx, my;
   // Second moments of the centred points (Q8); |dx| < 2^13, n <= 136: sums below 2^35.
   std::int64_t sxx = 0, syy = 0, sxy = 0;
-  for (std::int32_t i = 0; i < n; ++i) {
-    const std::int64_t dx = xs[i] - mx, dy = ys[i] - my;
-    sxx += dx * dx;
-    syy += dy * dy;
-    sxy += dx * dy;
+  std::int32_t mx32 = 0, my32 = 0;
+  if (small) {
+    // |sum| < 2^29: its 32-bit value (the unsigned sum's bit pattern, two's complement).
+    mx32 = static_cast<std::int32_t>(mean_of(static_cast<std::int32_t>(usx)));
+    my32 = static_cast<std::int32_t>(mean_of(static_cast<std::int32_t>(usy)));
+    mx = mx32;
+    my = my32;
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int32_t dx = xs[i] - mx32, dy = ys[i] - my32;
+      sxx += dx * dx;
+      syy += dy * dy;
+      sxy += dx * dy;
+    }
+  } else {
+    std::int64_t sx = 0, sy = 0;
+    for (std::int32_t i = 0; i < n; ++i) {
+      sx += xs[i];
+      sy += ys[i];
+    }
+    mx = mean_of(sx);
+    my = mean_of(sy);
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int64_t dx = xs[i] - mx, dy = ys[i] - my;
+      sxx += dx * dx;
+      syy += dy * dy;
+      sxy += dx * dy;
+    }
   }
   if (sxx + syy == 0) return false;
   // Principal axis angle: theta = atan2(2 Sxy, Sxx - Syy) / 2.
@@ -825,8 +912,12 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
   const auto down = [shift](std::int64_t v) { return v < 0 ? -((-v) >> shift) : v >> shift; };
   const std::int64_t ds = down(d);
   const std::int64_t ss = down(sxy);
+  // The 32-bit root (exact floor, as isqrt64) when the argument fits.
+  const auto root_arg = static_cast<std::uint64_t>(ds * ds + 4 * ss * ss);
   const std::int64_t root =
-      static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(ds * ds + 4 * ss * ss)))
+      static_cast<std::int64_t>(root_arg <= 0xffffffffu
+                                    ? fx::isqrt32(static_cast<std::uint32_t>(root_arg))
+                                    : isqrt64(root_arg))
       << shift;
   std::int64_t lmin = (sxx + syy - root) / 2;
   if (lmin < 0) lmin = 0;
@@ -839,10 +930,23 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
                                : isqrt64(per_point));
   // End points: extreme projections onto the direction.
   std::int64_t tmin = 0, tmax = 0;
-  for (std::int32_t i = 0; i < n; ++i) {
-    const std::int64_t t = (xs[i] - mx) * out->dir_x_q14 + (ys[i] - my) * out->dir_y_q14;
-    if (i == 0 || t < tmin) tmin = t;
-    if (i == 0 || t > tmax) tmax = t;
+  if (small) {
+    // |dx| < 2^15, |dir| <= 2^14: |t| < 2^30.
+    const std::int32_t ux = out->dir_x_q14, uy = out->dir_y_q14;
+    std::int32_t lo = 0, hi = 0;
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int32_t t = (xs[i] - mx32) * ux + (ys[i] - my32) * uy;
+      if (i == 0 || t < lo) lo = t;
+      if (i == 0 || t > hi) hi = t;
+    }
+    tmin = lo;
+    tmax = hi;
+  } else {
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int64_t t = (xs[i] - mx) * out->dir_x_q14 + (ys[i] - my) * out->dir_y_q14;
+      if (i == 0 || t < tmin) tmin = t;
+      if (i == 0 || t > tmax) tmax = t;
+    }
   }
   out->x0_q4 = static_cast<std::int32_t>(mx + div_round(tmin * out->dir_x_q14, kOneQ14 * kOneQ14));
   out->y0_q4 = static_cast<std::int32_t>(my + div_round(tmin * out->dir_y_q14, kOneQ14 * kOneQ14));
@@ -870,7 +974,7 @@ std::int32_t div_round32(std::int32_t n, std::int32_t d) {
 // Narrows [lo, hi] to the steps k with 0 <= c0 + k * d <= limit (Q16 positions). The scan line's
 // reference point lies within half the image diagonal of the centre (|c0| < 2^26) and |d| <= 2^16,
 // so 32-bit division suffices (64-bit division is a library call on the 32-bit CPU).
-void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_t* lo,
+__attribute__((always_inline)) inline void clip_steps(std::int32_t c0, std::int32_t d, std::int32_t limit, std::int32_t* lo,
                 std::int32_t* hi) {
   if (d == 0) {
     if (c0 < 0 || c0 > limit) *hi = *lo - 1;
@@ -1105,6 +1209,16 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
                                                      : hz.v_at_left_q4 - hz.v_at_right_q4) / w
                : 0;
   const std::int32_t horizon_margin_q4 = 32 + slope_q4;
+  // Heights above the horizon (height_above_horizon_q4) of the scan lines' ends and of every edge
+  // point: pixels of the image, so the 32-bit form (camera_geometry.h) in the common case.
+  const HorizonHeight hh = horizon_height(hz, w);
+  const auto above_q4 = [&hz, &hh, w](std::int32_t u_q4, std::int32_t v_q4) {
+    constexpr auto kMax = static_cast<std::uint32_t>(kHorizonFastMaxQ4);
+    return hh.fast && static_cast<std::uint32_t>(u_q4) <= kMax &&
+                   static_cast<std::uint32_t>(v_q4) <= kMax
+               ? horizon_height_fast_q4(hh, u_q4, v_q4)
+               : height_above_horizon_q4(hz, w, u_q4, v_q4);
+  };
   // Scan direction: up in the world (perpendicular to the horizon); offsets along the horizon.
   const std::int32_t ux = hz.up_x_q14, uy = hz.up_y_q14;
   const std::int32_t hx = -uy, hy = ux;  // along the horizon
@@ -1160,9 +1274,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     // the exact test per edge below decides.
     std::int32_t stop_left = 0;  // the search ends with this many pixels left
     if (hz.valid && total > 1) {
-      const std::int32_t h0_q4 = height_above_horizon_q4(hz, w, fx >> 12, fy >> 12);
-      const std::int32_t h1_q4 = height_above_horizon_q4(
-          hz, w, (fx + (total - 1) * step_x_q16) >> 12, (fy + (total - 1) * step_y_q16) >> 12);
+      const std::int32_t h0_q4 = above_q4(fx >> 12, fy >> 12);
+      const std::int32_t h1_q4 =
+          above_q4((fx + (total - 1) * step_x_q16) >> 12, (fy + (total - 1) * step_y_q16) >> 12);
       if (h1_q4 > h0_q4) {
         // |h| <= 10^6 (clamped), total <= 2^9: the product stays below 2^31. Steps up to count
         // (rounded up) are at most the margin above the horizon.
@@ -1179,7 +1293,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     const std::int32_t edges_here = scan % p.further_scan_every == 0 ? p.max_edges_per_scan : 1;
     // Filter: edges of interest lie on the floor, below the horizon. false: no room left.
     const auto push_edge = [&](std::int32_t ex, std::int32_t ey, LineType type) {
-      if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) return true;
+      if (hz.valid && above_q4(ex, ey) > 0) return true;
       if (out.edge_count >= kMaxEdgePoints) {
         out.edges_truncated = true;
         return false;
@@ -1220,7 +1334,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
           ((width = run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p,
                                        &floor)) == 1 ||
-           (width < 0 && crossing_has_line_width(img, luma, stride, tag_end, r.green_y_q4, rays,
+           (width < 0 && crossing_has_line_width(img, luma, stride, r.green_y_q4, rays,
                                                  across, x, y, last_x, last_y, floor, p)))) {
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
