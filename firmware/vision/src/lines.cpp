@@ -1429,9 +1429,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
           const std::int32_t mx = (x + r.last_x) * 32768 + 32768;
           const std::int32_t my = (y + r.last_y) * 32768 + 32768;
           std::int32_t ax, ay, bx, by;
-          walk_across(img, nullptr, 0, 0, 0, p, mx, my, step_x_q16, step_y_q16, r.pixels, &ax,
+          walk_across(img, nullptr, 0, 0, p, mx, my, step_x_q16, step_y_q16, r.pixels, &ax,
                       &ay);
-          walk_across(img, nullptr, 0, 0, 0, p, mx, my, -step_x_q16, -step_y_q16, r.pixels, &bx,
+          walk_across(img, nullptr, 0, 0, p, mx, my, -step_x_q16, -step_y_q16, r.pixels, &bx,
                       &by);
           const std::int32_t extent = (major_y ? (ay > by ? ay - by : by - ay)
                                                : (ax > bx ? ax - bx : bx - ax)) + 1;
