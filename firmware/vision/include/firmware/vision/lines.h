@@ -116,7 +116,9 @@ struct LineParams {
   // green-white-green run of a painted line's width on the floor is an edge point (up to
   // kMaxEdgesPerCrossScan a cross scan); their chains are fitted as the others', and a fitted line
   // is kept when it is steeper than 45 degrees and no line of the scans up lies along it.
-  std::int32_t cross_scan_spacing_px = 0;
+  // Default 8: lab standing +0.9..+6.5 points on seeds 1-6 and +0..+4.2 on 7-12, no false
+  // positive, within the 3 ms pipeline budget (docs/evaluation.md, "Lines, session 4").
+  std::int32_t cross_scan_spacing_px = 8;
   // Edge points a cross-scan chain needs to be fitted: at 8 px spacing a steep line 24 px long in
   // the image (the evaluation's shortest) meets three cross scans.
   std::int32_t min_cross_line_points = 3;
