@@ -513,9 +513,10 @@ TEST(Lines, EveryScanLineStaysInsideTheImageAtAnyRoll) {
     int up = 0;
     for (int i = 0; i < out->edge_count; ++i) {
       const EdgePoint& e = out->edges[i];
-      up += e.cross == 0 ? 1 : 0;
+      up += e.origin != EdgeOrigin::kCross ? 1 : 0;
       if (i > 0) {
-        EXPECT_GE(e.cross, out->edges[i - 1].cross);
+        // The cross scans' edges come last.
+        EXPECT_TRUE(e.origin == EdgeOrigin::kCross || out->edges[i - 1].origin != EdgeOrigin::kCross);
       }
       EXPECT_TRUE(e.x_q4 >= 0 && e.x_q4 < 208 * 16 && e.y_q4 >= 0 && e.y_q4 < 160 * 16);
     }
@@ -730,6 +731,37 @@ ScanScene scan_scene(std::uint32_t seed) {
   return s;
 }
 
+TEST(Lines, AShortLineBehindTheNearestNeedsFewerPoints) {
+  // A near line across the view and, behind it, a short piece of another: only every second scan
+  // line looks past the near one, so the piece yields three edge points, all behind a field line.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x)
+    for (int t = 0; t < 4; ++t) img->px[120 + t][x] = label_index(Label::kWhite);
+  for (int x = 40; x < 62; ++x)
+    for (int t = 0; t < 2; ++t) img->px[80 + t][x] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  const auto behind_lines = [&] {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k)
+      n += std::fabs(out->lines[k].mean_y_q4 / 16.0 - 81) < 1.5 ? 1 : 0;
+    return n;
+  };
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  int behind = 0;
+  for (int i = 0; i < out->edge_count; ++i)
+    behind += out->edges[i].origin == EdgeOrigin::kBehind ? 1 : 0;
+  EXPECT_EQ(behind, 3);
+  EXPECT_EQ(behind_lines(), 1);
+  LineParams four;
+  four.min_behind_line_points = 4;
+  ASSERT_EQ(detect_lines(*img, cam, hz, four, *out), LineStatus::kOk);
+  EXPECT_EQ(behind_lines(), 0);
+  four.min_behind_line_points = 1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, four, *out), LineStatus::kBadParams);
+}
+
 TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
   // A painted line straight ahead of the robot runs along the scan lines up in the image: one
   // or two of them run inside it, so they give one edge point or none. The cross scans (along
@@ -770,7 +802,7 @@ TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
   EXPECT_EQ(along(*out, 250, 10, 1200, 10), 1);
   EXPECT_EQ(along(*out, 350, -40, 900, -260), diagonal_up);  // no second copy from the cross scans
   int cross = 0;
-  for (int i = 0; i < out->edge_count; ++i) cross += out->edges[i].cross;
+  for (int i = 0; i < out->edge_count; ++i) cross += out->edges[i].origin == EdgeOrigin::kCross;
   EXPECT_GE(cross, 8);
   // The line straight ahead: steep in the image, along x on the floor.
   for (int i = 0; i < out->line_count; ++i) {
@@ -835,9 +867,9 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
           for (int i = 0; i < out->edge_count; ++i) {
             const EdgePoint& e = out->edges[i];
             d.add_i32(e.x_q4).add_i32(e.y_q4).add_i16(e.scan);
-            d.add_u8(static_cast<std::uint8_t>(e.type)).add_u8(e.cross);
+            d.add_u8(static_cast<std::uint8_t>(e.type)).add_u8(static_cast<std::uint8_t>(e.origin));
             (e.type == LineType::kFieldLine ? field_edges : border_edges) += 1;
-            cross_edges += e.cross;
+            cross_edges += e.origin == EdgeOrigin::kCross ? 1 : 0;
           }
         }
       }

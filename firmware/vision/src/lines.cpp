@@ -1073,7 +1073,8 @@ void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int
   }
 }
 
-// Fits each chain of at least min_line_points and appends the lines that keep() accepts.
+// Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
+// behind a field line) and appends the lines that keep() accepts.
 template <typename Keep>
 void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, LineResult& out,
                 Keep keep) {
@@ -1082,7 +1083,11 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
   // farthest from the chord between its ends and each part is fitted again (split-and-fit).
   for (int k = 0; k < ch.n; ++k) {
     const Chain& c = ch.c[k];
-    if (c.count < p.min_line_points) continue;
+    bool behind = true;  // every member lies behind a field line
+    for (int m = 0; m < c.count && behind; ++m)
+      behind = out.edges[c.members[m]].origin == EdgeOrigin::kBehind;
+    const std::int32_t min_points = behind ? p.min_behind_line_points : p.min_line_points;
+    if (c.count < min_points) continue;
     struct Range {
       std::int16_t first, last;  // member indices, inclusive
     };
@@ -1092,7 +1097,7 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
     while (depth > 0) {
       const Range r = stack[--depth];
       const int n = r.last - r.first + 1;
-      if (n < p.min_line_points) continue;
+      if (n < min_points) continue;
       std::int32_t xs[kMaxScanLines], ys[kMaxScanLines];
       for (int m = 0; m < n; ++m) {
         xs[m] = out.edges[c.members[r.first + m]].x_q4;
@@ -1113,7 +1118,7 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
         }
       }
       if (!fitted || fl.residual_q4 > p.max_residual_q4 || worst_q4 > p.max_point_offset_q4) {
-        if (!fitted || n < 2 * p.min_line_points - 1) continue;
+        if (!fitted || n < 2 * min_points - 1) continue;
         // Q4 coordinates below 2^13: the cross products stay below 2^28.
         const std::int32_t ax = xs[0], ay = ys[0];
         const std::int32_t bx = xs[n - 1] - ax, by = ys[n - 1] - ay;
@@ -1187,6 +1192,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_ground_intersection_angle_urad > kHalfPiMicroRad || p.further_reach_px < 0 ||
       p.further_reach_px > kMaxIntersectionReachPx ||
       p.min_cross_line_points < 2 || p.min_cross_line_points > kMaxScanLines ||
+      p.min_behind_line_points < 2 || p.min_behind_line_points > kMaxScanLines ||
       (p.cross_scan_spacing_px != 0 && (p.cross_scan_spacing_px < kMinScanSpacingPx ||
                                         p.cross_scan_spacing_px > kMaxScanSpacingPx)))
     return LineStatus::kBadParams;
@@ -1303,7 +1309,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       e.y_q4 = ey;
       e.scan = static_cast<std::int16_t>(scan);
       e.type = type;
-      e.cross = 0;
+      e.origin = accepted > 0 ? EdgeOrigin::kBehind : EdgeOrigin::kNearest;
       return true;
     };
     {
@@ -1447,7 +1453,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         e.y_q4 = ey;
         e.scan = static_cast<std::int16_t>(cross);
         e.type = LineType::kFieldLine;
-        e.cross = 1;
+        e.origin = EdgeOrigin::kCross;
         ++accepted;
       }
     }

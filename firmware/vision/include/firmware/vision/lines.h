@@ -109,6 +109,11 @@ struct LineParams {
   // evaluation.md, "Lines, session 4"), and the walk over the far carpet is what the further edge
   // costs.
   std::int32_t further_reach_px = 64;
+  // Edge points a chain made only of edges behind a field line needs to be fitted (the others need
+  // min_line_points): only every further_scan_every-th scan line looks behind, and a line behind
+  // is partly hidden by the nearer one, so it yields about half the points. 3 gained 0..+9.8 points
+  // on lab seeds 1-12 with no false positive (docs/evaluation.md, "Lines, session 4").
+  std::int32_t min_behind_line_points = 3;
   // Cross scans: lines along the horizon, cross_scan_spacing_px apart (0: none), walked over the
   // floor below the horizon, labels only. A line steeper than 45 degrees in the image (a line
   // receding from the robot) runs nearly along the scan lines up: few of them cross it, each at a
@@ -167,11 +172,15 @@ struct LineParams {
   std::int32_t max_ground_range_mm = 6000;
 };
 
+// Which scan found an edge point: a scan line up at its first edge, a scan line up past a field
+// line (a line behind the nearest), or a cross scan along the horizon.
+enum class EdgeOrigin : std::uint8_t { kNearest = 0, kCross = 1, kBehind = 2 };
+
 struct EdgePoint {
   std::int32_t x_q4, y_q4;
-  std::int16_t scan;  // scan-line index (of its family)
+  std::int16_t scan;  // scan-line index (of its family: scans up, or cross scans)
   LineType type;
-  std::uint8_t cross;  // 1: found by a cross scan (along the horizon), 0: by a scan line up
+  EdgeOrigin origin;
 };
 
 struct FieldLine {
