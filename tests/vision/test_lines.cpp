@@ -731,6 +731,34 @@ ScanScene scan_scene(std::uint32_t seed) {
   return s;
 }
 
+TEST(Lines, CopiesOfOneCutChordAndOneMorePointAreNoLine) {
+  // A wide band of paint running off the image's bottom: every scan line that starts in it
+  // measures the same chord across and gives the same edge point; with one point of a blob
+  // further up that chain holds two distinct points, which fix no line (before, the copies' step
+  // of length 0 let any point join, and the chain was fitted as a line of 9 points).
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = blank_image();
+  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+  for (int y = 150; y < 160; ++y)
+    for (int x = 96; x < 128; ++x) img->px[y][x] = label_index(Label::kWhite);
+  for (int y = 120; y < 122; ++y)
+    for (int x = 128; x < 140; ++x) img->px[y][x] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  int copies = 0, blob = 0;
+  for (int i = 0; i < out->edge_count; ++i) {
+    const EdgePoint& e = out->edges[i];
+    copies += e.y_q4 > 150 * 16 ? 1 : 0;
+    blob += e.y_q4 < 125 * 16 ? 1 : 0;
+  }
+  EXPECT_GE(copies, 4);
+  EXPECT_GE(blob, 1);
+  EXPECT_EQ(out->line_count, 0);
+}
+
 TEST(Lines, AShortLineBehindTheNearestNeedsFewerPoints) {
   // A near line across the view and, behind it, a short piece of another: only every second scan
   // line looks past the near one, so the piece yields three edge points, all behind a field line.

@@ -17,6 +17,9 @@ constexpr std::uint8_t kUnknown = label_index(Label::kUnknown);
 constexpr std::int32_t kCrossDuplicateSinQ14 = 2845;
 constexpr std::int32_t kCrossDuplicateQ4 = 3 * 16;
 
+// Distinct edge points a fitted line needs (fit_chains): two fix any line.
+constexpr int kMinDistinctLinePoints = 3;
+
 struct Chain {
   std::int16_t first, last, prev;  // edge indices (prev: the one before last, or -1)
   std::int16_t count;
@@ -1009,7 +1012,9 @@ void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int
       if (c.type != e.type || e.scan == last.scan || e.scan - last.scan > p.max_scan_gap) continue;
       const std::int32_t gap = e.scan - last.scan;
       std::int32_t err;
-      if (c.prev >= 0) {
+      // A last step of length 0 (two copies of one point, see fit_chains) gives no direction: the
+      // chain is then continued as from a single point.
+      if (c.prev >= 0 && (out.edges[c.prev].x_q4 != last.x_q4 || out.edges[c.prev].y_q4 != last.y_q4)) {
         // Predict along the chain's last step, scaled by the scan-line gap.
         const EdgePoint& pv = out.edges[c.prev];
         const std::int32_t steps = last.scan - pv.scan;
@@ -1099,10 +1104,16 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
       const int n = r.last - r.first + 1;
       if (n < min_points) continue;
       std::int32_t xs[kMaxScanLines], ys[kMaxScanLines];
+      // Neighbouring scan lines that start in the same cut run (a wide line running off the
+      // image's bottom) measure the same chord across and give the same point: a chain needs
+      // three distinct points, else two points and copies make a line.
+      int distinct = 1;
       for (int m = 0; m < n; ++m) {
         xs[m] = out.edges[c.members[r.first + m]].x_q4;
         ys[m] = out.edges[c.members[r.first + m]].y_q4;
+        if (m > 0 && (xs[m] != xs[m - 1] || ys[m] != ys[m - 1])) ++distinct;
       }
+      if (distinct < kMinDistinctLinePoints) continue;
       FieldLine fl{};
       const bool fitted = fit_line(xs, ys, n, &fl);
       // The farthest point from the fitted line (Q4): one stray edge point (a blob, the start of
@@ -1403,10 +1414,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::int32_t total = k_hi - k_lo + 1;
       const std::int32_t fx = x0_q16 + k_lo * across.step_x, fy = y0_q16 + k_lo * across.step_y;
       // Parallel to the horizon: a cross scan whose two ends lie above it has no floor.
-      if (hz.valid &&
-          height_above_horizon_q4(hz, w, fx >> 12, fy >> 12) > horizon_margin_q4 &&
-          height_above_horizon_q4(hz, w, (fx + (total - 1) * across.step_x) >> 12,
-                                  (fy + (total - 1) * across.step_y) >> 12) > horizon_margin_q4)
+      if (hz.valid && above_q4(fx >> 12, fy >> 12) > horizon_margin_q4 &&
+          above_q4((fx + (total - 1) * across.step_x) >> 12,
+                   (fy + (total - 1) * across.step_y) >> 12) > horizon_margin_q4)
         continue;
       Walk wk{fx, fy, across.step_x, across.step_y, total};
       std::int32_t accepted = 0;
@@ -1426,7 +1436,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
                                &floor) != 1)
           continue;
         const std::int32_t ex = (x + r.last_x) * 8 + 8, ey = (y + r.last_y) * 8 + 8;
-        if (hz.valid && height_above_horizon_q4(hz, w, ex, ey) > 0) continue;
+        if (hz.valid && above_q4(ex, ey) > 0) continue;
         // Steep here: through the run's middle the paint reaches along the scan direction up at
         // least as far as the run is long (less one pixel), as it does where a line at 45 degrees
         // or more is crossed; a shallower line crossed at a glancing angle is only its width thick
