@@ -228,6 +228,8 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_FURTHER_EVERY")) p.lines.further_scan_every = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_REACH")) p.lines.further_reach_px = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_OFFSET_Q4")) p.lines.max_point_offset_q4 = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_RESIDUAL_Q4")) p.lines.max_residual_q4 = std::atoi(e);
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
   bool goal_seen = false, robot_seen = false;

@@ -593,6 +593,9 @@ TEST(Lines, IntersectionsNeedARightAngleOnTheFloorAndOneSegmentThroughTheCrossin
   EXPECT_EQ(out->intersection_count, 0);
   LineParams relaxed;
   relaxed.min_ground_intersection_angle_urad = 0;
+  // Near the apex the arms run into each other in the image; at the default 1.25 px point offset
+  // their chains are split short of it, at 2 px (the earlier default) they reach it.
+  relaxed.max_point_offset_q4 = 32;
   ASSERT_EQ(detect_lines(*acute, cam, hz, relaxed, *out), LineStatus::kOk);
   EXPECT_EQ(out->intersection_count, 1);
   // A right angle whose arms both stop 30 mm short of the corner: their extensions cross more
@@ -607,6 +610,7 @@ TEST(Lines, IntersectionsNeedARightAngleOnTheFloorAndOneSegmentThroughTheCrossin
   EXPECT_EQ(out->intersection_count, 0);
   LineParams far;
   far.intersection_on_px = far.intersection_reach_px;
+  far.max_point_offset_q4 = 32;  // as for the V above: the arms' chains reach the corner
   ASSERT_EQ(detect_lines(*gap, cam, hz, far, *out), LineStatus::kOk);
   EXPECT_EQ(out->intersection_count, 1);
   // The parameters are checked.

@@ -153,8 +153,11 @@ struct LineParams {
   std::int32_t min_line_points = 4;
   std::int32_t max_residual_q4 = 16;                  // 1 px RMS
   // No point of a line farther from it than this (edge points of a straight edge sampled at
-  // pixel centres stray by at most about a pixel); a chain with one is split or dropped.
-  std::int32_t max_point_offset_q4 = 32;              // 2 px
+  // pixel centres stray by at most about a pixel); a chain with one is split or dropped. 1.25 px
+  // (was 2): a chain that runs on around a shallow corner (a line meeting the border line at 20
+  // degrees far away) is split there instead of reported bent past the corner; lab seeds 1-12
+  // +9 line pieces standing, +3 walking, no false positive (docs/evaluation.md, "Lines, session 4").
+  std::int32_t max_point_offset_q4 = 20;              // 1.25 px
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   // Both lines of an intersection hold at least this many edge points.
   std::int32_t min_intersection_points = 6;
