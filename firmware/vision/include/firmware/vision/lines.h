@@ -17,7 +17,10 @@
 // through its cut run. A field line's edge point is its run's middle (a cut run's: the middle of
 // the chord across), a border's the floor's last pixel. Heuristic filters: at least
 // min_green_px green before the white, and the edge point below the horizon (lines are on the
-// floor). Edge points of neighbouring scan lines are chained when they continue a straight line
+// floor). Cross scans along the horizon (cross_scan_spacing_px, labels only) add the edge points of
+// lines steeper than 45 degrees, which the scan lines up cross at a glancing angle or not at all;
+// their own chains give lines kept when steep and not found already. Edge points of neighbouring
+// scan lines are chained when they continue a straight line
 // within join_tolerance_q4 (or, for steep chains, within it of the chain's direction); chains of
 // at least min_line_points are fitted by least squares
 // (orthogonal fit: the principal axis of the points' covariance) and kept when the RMS residual is
@@ -62,7 +65,7 @@ inline constexpr int kMaxEdgesPerCrossScan = 4;
 // this holds two edges for every one of them (the field's lines behind the nearest one); the
 // frame result's memory budget (vision_frame.h) keeps it at that. More edges (a smaller spacing,
 // more edges a scan line) than fit are dropped, the last scan lines' first, and edges_truncated
-// is set.
+// is set. The cross scans' edges follow the scan lines' up, so they are the first dropped.
 inline constexpr int kMaxEdgePoints = kMaxScanLines;
 // Open chains at a time: a view holds a handful of lines (the paper's fields: at most about six in
 // view); 16 leaves room for noise chains.
@@ -121,8 +124,9 @@ struct LineParams {
   // green-white-green run of a painted line's width on the floor is an edge point (up to
   // kMaxEdgesPerCrossScan a cross scan); their chains are fitted as the others', and a fitted line
   // is kept when it is steeper than 45 degrees and no line of the scans up lies along it.
-  // Default 8: lab standing +0.9..+6.5 points on seeds 1-6 and +0..+4.2 on 7-12, no false
-  // positive, within the 3 ms pipeline budget (docs/evaluation.md, "Lines, session 4").
+  // Default 8: on their own (measured before min_behind_line_points) lab standing +0.9..+6.5
+  // points on seeds 1-6 and +0..+4.2 on 7-12, no false positive, within the 3 ms pipeline budget
+  // (docs/evaluation.md, "Lines, session 4").
   std::int32_t cross_scan_spacing_px = 8;
   // Edge points a cross-scan chain needs to be fitted: at 8 px spacing a steep line 24 px long in
   // the image (the evaluation's shortest) meets three cross scans.
