@@ -731,6 +731,8 @@ __attribute__((noinline)) bool cross_run(const CarpetTest& ct, Walk& io, ScanRun
   // Skipping pays only where a row holds many pixels of the scan (a roll below 1/16 rad): at a
   // larger roll the four pixels ahead cross a row too often and the test costs more than it saves.
   const bool skip = sy <= 4096 && sy >= -4096;
+  // A walk that has ended (a run reached the scan's end) may stand outside the image: no row.
+  if (io.left <= 0) return false;
   const std::int32_t left0 = io.left, fx0 = io.fx, step_x = io.step_x;
   std::int32_t x = io.fx >> 16, fy = io.fy, y = fy >> 16, left = left0;
   const std::uint8_t* row = img.px[y];
