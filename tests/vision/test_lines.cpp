@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -441,13 +442,22 @@ TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
       EXPECT_NEAR(out->lines[2].mean_y_q4 / 16.0, 51.5, 1.0) << edges;
     }
   }
-  // The default: every second scan line goes on past the nearer line, so the line behind is
-  // found with about half the points.
-  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  // Every second scan line going on past the nearer line (further_after_behind off): the line
+  // behind is found with about half the points.
+  LineParams half;
+  half.further_after_behind = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, half, *out), LineStatus::kOk);
   ASSERT_EQ(count(LineType::kFieldLine), 2);
   EXPECT_EQ(count(LineType::kBorder), 0);
   EXPECT_NEAR(out->lines[1].mean_y_q4 / 16.0, 81, 1.0);
   EXPECT_NEAR(out->lines[1].points, (out->lines[0].points + 1) / 2, 1);
+  // The default: a scan line after one that found the line behind goes on too, so from the
+  // first scan line that looks, every one sees it (the first scan line may be an odd one).
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  ASSERT_EQ(count(LineType::kFieldLine), 2);
+  EXPECT_EQ(count(LineType::kBorder), 0);
+  EXPECT_NEAR(out->lines[1].mean_y_q4 / 16.0, 81, 1.0);
+  EXPECT_GE(out->lines[1].points, out->lines[0].points - 1);
   // A wall face (no carpet beyond) in front of the second line: the border ends every scan.
   for (int y = 95; y < 110; ++y)
     for (int x = 0; x < 208; ++x) img->px[y][x] = label_index(Label::kWhite);
@@ -780,18 +790,112 @@ TEST(Lines, AShortLineBehindTheNearestNeedsFewerPoints) {
       n += std::fabs(out->lines[k].mean_y_q4 / 16.0 - 81) < 1.5 ? 1 : 0;
     return n;
   };
-  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
-  int behind = 0;
-  for (int i = 0; i < out->edge_count; ++i)
-    behind += out->edges[i].origin == EdgeOrigin::kBehind ? 1 : 0;
-  EXPECT_EQ(behind, 3);
+  const auto behind_edges = [&] {
+    int n = 0;
+    for (int i = 0; i < out->edge_count; ++i)
+      n += out->edges[i].origin == EdgeOrigin::kBehind ? 1 : 0;
+    return n;
+  };
+  LineParams p;
+  p.further_after_behind = false;  // only every second scan line looks past the near line
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(behind_edges(), 3);
   EXPECT_EQ(behind_lines(), 1);
-  LineParams four;
+  LineParams four = p;
   four.min_behind_line_points = 4;
   ASSERT_EQ(detect_lines(*img, cam, hz, four, *out), LineStatus::kOk);
   EXPECT_EQ(behind_lines(), 0);
+  // By default the scan line after each of those three looks as well: the piece gives five
+  // points, enough even at min_behind_line_points 4.
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_EQ(behind_edges(), 5);
+  EXPECT_EQ(behind_lines(), 1);
+  four.further_after_behind = true;
+  ASSERT_EQ(detect_lines(*img, cam, hz, four, *out), LineStatus::kOk);
+  EXPECT_EQ(behind_lines(), 1);
   four.min_behind_line_points = 1;
   EXPECT_EQ(detect_lines(*img, cam, hz, four, *out), LineStatus::kBadParams);
+}
+
+TEST(Lines, AScanLineLooksBehindAfterOneThatFoundALineThere) {
+  // A near line across the view; behind it line A (rows 100-101) on the left half and line B
+  // (rows 60-61, farther) on the right half; a wall face above B on the far right. Every second
+  // scan line looks past the near line; the one after it looks as well when it found a field
+  // line there, and only as far as that line lay plus kFollowReachMarginPx (16 px): the first odd
+  // scan line over B follows A's distance and does not reach B.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x) {
+    for (int t = 0; t < 4; ++t) img->px[120 + t][x] = label_index(Label::kWhite);
+    const int row = x < 100 ? 100 : 60;
+    for (int t = 0; t < 2; ++t) img->px[row + t][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  // Per scan line: its x and the row of its edge behind the near line (a 2-row line's edge point
+  // is the middle of its run: 101 for A, 61 for B), -1 for none.
+  std::array<int, kMaxScanLines> x_of{}, behind_row{};
+  behind_row.fill(-1);
+  x_of.fill(-1);
+  for (int i = 0; i < out->edge_count; ++i) {
+    const EdgePoint& e = out->edges[i];
+    if (e.y_q4 > 110 * 16) x_of[static_cast<std::size_t>(e.scan)] = e.x_q4 / 16;
+    if (e.origin == EdgeOrigin::kBehind) behind_row[static_cast<std::size_t>(e.scan)] = e.y_q4 / 16;
+  }
+  int first_odd_over_b = -1, odd_over_a = 0, odd_over_b = 0;
+  for (int k = 1; k < out->scan_lines; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    if (x_of[ks] < 0 || x_of[ks] > 200) continue;  // no near edge: off the image
+    if (k % 2 == 0) {
+      // Scheduled: always sees the line behind it.
+      EXPECT_EQ(behind_row[ks], x_of[ks] < 100 ? 101 : 61) << k;
+      continue;
+    }
+    if (x_of[ks] < 100) {
+      odd_over_a += behind_row[ks] == 101 ? 1 : 0;
+    } else if (first_odd_over_b < 0) {
+      first_odd_over_b = k;
+      EXPECT_EQ(behind_row[ks], -1) << "reach from A's distance";
+    } else {
+      odd_over_b += behind_row[ks] == 61 ? 1 : 0;
+    }
+  }
+  ASSERT_GT(first_odd_over_b, 0);
+  EXPECT_GE(odd_over_a, 10);
+  EXPECT_GE(odd_over_b, 10);
+  // Off: the odd scan lines see nothing behind.
+  LineParams off;
+  off.further_after_behind = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kOk);
+  for (int i = 0; i < out->edge_count; ++i) {
+    if (out->edges[i].origin == EdgeOrigin::kBehind) {
+      EXPECT_EQ(out->edges[i].scan % 2, 0);
+    }
+  }
+}
+
+TEST(Lines, ABorderBehindAFieldLineDoesNotMakeTheNextScanLineLook) {
+  // A near line, then a wall face (white with no carpet beyond) behind it: the scheduled scan
+  // lines find the line and the border; the others stop at the line.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x) {
+    for (int t = 0; t < 4; ++t) img->px[120 + t][x] = label_index(Label::kWhite);
+    for (int y = 70; y < 90; ++y) img->px[y][x] = label_index(Label::kWhite);
+    for (int y = 52; y < 70; ++y) img->px[y][x] = label_index(Label::kUnknown);
+  }
+  auto out = std::make_unique<LineResult>();
+  ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  int borders = 0;
+  for (int i = 0; i < out->edge_count; ++i) {
+    const EdgePoint& e = out->edges[i];
+    if (e.type != LineType::kBorder) continue;
+    ++borders;
+    EXPECT_EQ(e.scan % 2, 0) << e.scan;
+  }
+  EXPECT_GE(borders, 20);
 }
 
 TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {

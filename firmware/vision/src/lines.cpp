@@ -17,6 +17,12 @@ constexpr std::uint8_t kUnknown = label_index(Label::kUnknown);
 constexpr std::int32_t kCrossDuplicateSinQ14 = 2845;
 constexpr std::int32_t kCrossDuplicateQ4 = 3 * 16;
 
+// A scan line that looks past its first field line because the one before found a line behind
+// it (LineParams::further_after_behind) searches as far as that line lay there plus this margin:
+// 16 px covers the rise a chain may take from one scan line to the next (chain_edges' single-point
+// rule: 3 x the default 4 px spacing, plus the 3 px join tolerance).
+constexpr std::int32_t kFollowReachMarginPx = 16;
+
 // Distinct edge points a fitted line needs (fit_chains): two fix any line.
 constexpr int kMinDistinctLinePoints = 3;
 
@@ -724,37 +730,40 @@ __attribute__((noinline)) bool scan_run(const CarpetTest& ct, Walk& io, std::int
 // AtEveryRoll), read through a row pointer that moves only when y changes; at small rolls carpet
 // past min_green is skipped four labels at a time while they lie in one row. Returns false when
 // the walk ends without a run (the walk then stands past its end, as seek_general leaves it).
-__attribute__((noinline)) bool cross_run(const CarpetTest& ct, Walk& io, ScanRun& r) {
-  const LabelImage& img = *ct.img;
-  const std::int32_t dx = io.step_x > 0 ? 1 : -1, sy = io.step_y, min_green = ct.min_green;
+template <int kDx>
+inline bool cross_walk(const CarpetTest& ct, Walk& io, ScanRun& r) {
+  const std::int32_t sy = io.step_y, min_green = ct.min_green;
   constexpr std::uint32_t kGreenWord = 0x01010101u * kGreen;
   // Skipping pays only where a row holds many pixels of the scan (a roll below 1/16 rad): at a
   // larger roll the four pixels ahead cross a row too often and the test costs more than it saves.
   const bool skip = sy <= 4096 && sy >= -4096;
-  // A walk that has ended (a run reached the scan's end) may stand outside the image: no row.
-  if (io.left <= 0) return false;
-  const std::int32_t left0 = io.left, fx0 = io.fx, step_x = io.step_x;
-  std::int32_t x = io.fx >> 16, fy = io.fy, y = fy >> 16, left = left0;
-  const std::uint8_t* row = img.px[y];
-  // One pixel on; the row pointer is formed only for a pixel of the walk (inside the image).
+  // |step_y| < one pixel: a step moves to the next row (down for sy > 0) or stays in the row.
+  const std::int32_t row_step = sy > 0 ? kMaxWidth : -kMaxWidth;
+  const std::int32_t left0 = io.left, fy0 = io.fy;
+  std::int32_t fy = fy0, y = fy >> 16, left = left0;
+  // The current pixel. It moves only while pixels are left, so it always points at a pixel of
+  // the walk (inside the image).
+  const std::uint8_t* q = &ct.img->px[y][io.fx >> 16];
+  // One pixel on; false when the walk has ended (left 0, q stays on its last pixel).
   const auto step = [&] {
-    x += dx;
+    if (--left == 0) return false;
+    q += kDx;
     fy += sy;
-    --left;
-    if (left > 0 && (fy >> 16) != y) {
+    if ((fy >> 16) != y) {
       y = fy >> 16;
-      row = img.px[y];
+      q += row_step;
     }
+    return true;
   };
-  const auto moved = [&](Walk& wk) {
-    wk.fx = fx0 + (left0 - left) * step_x;
-    wk.fy = fy;
-    wk.left = left;
+  // The walk moved on by the pixels taken (past its end once left is 0, as the general walk).
+  const auto moved = [&](Walk& wk, std::int32_t steps) {
+    wk.fx = io.fx + steps * io.step_x;
+    wk.fy = fy0 + steps * sy;
+    wk.left = left0 - steps;
   };
   std::int32_t green = 0;
-  bool found = false;
-  while (left > 0) {
-    const std::uint8_t l = row[x];
+  for (;;) {
+    const std::uint8_t l = *q;
     if (l == kGreen) {
       ++green;
       if (skip && green >= min_green) {
@@ -762,46 +771,54 @@ __attribute__((noinline)) bool cross_run(const CarpetTest& ct, Walk& io, ScanRun
         // carpet (left > 4: they are the walk's; |4 sy| < 2^18 keeps fy in range).
         std::uint32_t word;
         while (left > 4 && ((fy + 4 * sy) >> 16) == y &&
-               (std::memcpy(&word, row + (dx > 0 ? x + 1 : x - 4), 4), word == kGreenWord)) {
-          x += 4 * dx;
+               (std::memcpy(&word, kDx > 0 ? q + 1 : q - 4, 4), word == kGreenWord)) {
+          q += 4 * kDx;
           fy += 4 * sy;
           left -= 4;
           green += 4;
         }
       }
     } else if ((l == kWhite || l == kUnknown) && green >= min_green) {
-      found = true;
       break;
     } else {
       green = 0;
     }
-    step();
+    if (!step()) {
+      moved(io, left0);
+      return false;
+    }
   }
-  moved(io);
-  if (!found) return false;
+  const std::int32_t first = left0 - left;  // steps to the run's first pixel
   std::int32_t white = 0, pixels = 0;
   r.beyond = 0xff;
-  r.green_y_q4 = 0;
-  r.last_x = x;
-  r.last_y = y;
-  while (left > 0) {
-    const std::uint8_t q = row[x];
-    if (q != kWhite && q != kUnknown) {
-      r.beyond = q;
+  for (;;) {
+    const std::uint8_t c = *q;
+    if (c != kWhite && c != kUnknown) {
+      r.beyond = c;
       break;
     }
-    if (q == kWhite) ++white;
+    if (c == kWhite) ++white;
     ++pixels;
-    r.last_x = x;
-    r.last_y = y;
-    step();
+    if (!step()) break;
   }
+  // The run's last pixel (its first when it is empty).
+  const std::int32_t last = first + (pixels > 0 ? pixels - 1 : 0);
+  r.last_x = (io.fx + last * io.step_x) >> 16;
+  r.last_y = (fy0 + last * sy) >> 16;
   r.white = white;
   r.bright = white;
   r.pixels = pixels;
+  r.green_y_q4 = 0;
   r.at = io;
-  moved(r.at);
+  moved(r.at, left0 - left);
+  moved(io, first);
   return true;
+}
+
+__attribute__((noinline)) bool cross_run(const CarpetTest& ct, Walk& io, ScanRun& r) {
+  // A walk that has ended (a run reached the scan's end) may stand outside the image: no pixel.
+  if (io.left <= 0) return false;
+  return io.step_x > 0 ? cross_walk<1>(ct, io, r) : cross_walk<-1>(ct, io, r);
 }
 
 // Whether the floor directions of a and b (their ground end points, mm) meet at an angle whose
@@ -1264,6 +1281,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   const std::int32_t half =
       static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(w * w + h * h))) / 2 + 2;
   std::int32_t scan = 0;
+  // Pixels from the end of its first run to the start of the field line it found behind it, on
+  // the scan line before (LineParams::further_after_behind); -1: none found there.
+  std::int32_t behind_before = -1;
   for (std::int32_t s = -half; s <= half && scan < kMaxScanLines; s += p.scan_spacing_px, ++scan) {
     // The scan line's point nearest the image centre (Q16, |.| < 2^25), moved along the scan
     // line to the centre of a pixel on its major axis (a move of at most half a pixel: the
@@ -1307,9 +1327,29 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     }
     Walk wk{fx, fy, step_x_q16, step_y_q16, total};
     std::int32_t accepted = 0;    // edges this scan line has accepted
-    // Past the first edge only every further_scan_every-th scan line goes on: the lines behind
-    // the nearest are farther, so the wider spacing still crosses them often enough.
-    const std::int32_t edges_here = scan % p.further_scan_every == 0 ? p.max_edges_per_scan : 1;
+    // Past the first edge only every further_scan_every-th scan line goes on (the lines behind the
+    // nearest are farther, so the wider spacing still crosses them often enough), and with
+    // further_after_behind the scan line after one that found a field line there.
+    const bool scheduled = scan % p.further_scan_every == 0;
+    const bool follows = !scheduled && behind_before >= 0 && p.further_after_behind;
+    const std::int32_t edges_here = scheduled || follows ? p.max_edges_per_scan : 1;
+    // Such a scan line looks for that line's continuation: as far as the line lay on the scan
+    // line before, plus the slope a chain may take from one scan line to the next.
+    const std::int32_t reach_here =
+        follows && (p.further_reach_px == 0 ||
+                    behind_before + kFollowReachMarginPx < p.further_reach_px)
+            ? behind_before + kFollowReachMarginPx
+            : p.further_reach_px;
+    behind_before = -1;
+    std::int32_t first_end = 0;  // pixels left at the end of the scan line's first run
+    // Past a field line the search for the next edge ends reach_here beyond it (or at the horizon
+    // cut, whichever comes first).
+    std::int32_t search_stop = stop_left;
+    const auto further_from_here = [&] {
+      first_end = wk.left;
+      if (reach_here > 0)
+        search_stop = wk.left - reach_here > stop_left ? wk.left - reach_here : stop_left;
+    };
     // Filter: edges of interest lie on the floor, below the horizon. false: no room left.
     const auto push_edge = [&](std::int32_t ex, std::int32_t ey, LineType type) {
       if (hz.valid && above_q4(ex, ey) > 0) return true;
@@ -1332,17 +1372,16 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
         if (!push_edge(cut_x_q4, cut_y_q4, LineType::kFieldLine)) continue;
         if (++accepted >= edges_here) continue;
         wk = after;
+        further_from_here();
       }
     }
     ScanRun r;
-    // Past a field line the search for the next edge ends further_reach_px beyond it (or at the
-    // horizon cut, whichever comes first).
-    std::int32_t search_stop = stop_left;
     while (scan_run(carpet, wk, search_stop, r)) {
       const std::int32_t x = wk.fx >> 16, y = wk.fy >> 16;
       // The pixel before the run along the scan line (the run's first pixel at the image edge).
       const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
       const std::int32_t below_y = wk.left == total ? y : (wk.fy - wk.step_y) >> 16;
+      const std::int32_t run_start = wk.left;
       wk = r.at;
       const std::int32_t white = r.white, bright = r.bright, run = r.pixels;
       const std::int32_t last_x = r.last_x, last_y = r.last_y;
@@ -1370,14 +1409,16 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const bool mid = type == LineType::kFieldLine;
       const std::int32_t ex = mid ? (x + last_x) * 8 + 8 : x * 16 + 8;
       const std::int32_t ey = mid ? (y + last_y) * 8 + 8 : y * 16 + 8;
+      const std::int32_t stored = out.edge_count;
       if (!push_edge(ex, ey, type)) break;
+      if (accepted > 0 && type == LineType::kFieldLine && out.edge_count > stored &&
+          behind_before < 0)
+        behind_before = first_end - run_start;
       // The paper's rule (III-B, max_edges_per_scan 1): the first edge ends the scan line. With
       // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
       // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
       if (type == LineType::kBorder || ++accepted >= edges_here) break;
-      if (p.further_reach_px > 0)
-        search_stop = wk.left - p.further_reach_px > stop_left ? wk.left - p.further_reach_px
-                                                               : stop_left;
+      further_from_here();
     }
   }
   out.scan_lines = static_cast<std::uint8_t>(scan);

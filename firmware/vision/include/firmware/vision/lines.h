@@ -4,8 +4,9 @@
 // in the world when the camera rolls, are walked from the bottom of the image upwards: each is
 // clipped to the image analytically and stepped one pixel at a time along its major axis in
 // 32-bit Q16, and the search ends just past the horizon. The paper's rule stops each at its first
-// accepted edge; by default every second scan line goes on past a field line to one more edge
-// (max_edges_per_scan 2, further_scan_every 2; 1 restores the paper's rule), never past the border:
+// accepted edge; by default every second scan line goes on past a field line to one more edge, and
+// so does the next one when it found a field line there (max_edges_per_scan 2, further_scan_every
+// 2, further_after_behind; max_edges_per_scan 1 restores the paper's rule), never past the border:
 // green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
 // than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
 // cube labels green), then green again is a field line when the run, projected onto the floor, is
@@ -33,7 +34,7 @@
 // relative to the robot.
 // Capacities: kMaxScanLines covers the image diagonal at 4 px; kMaxChains, kMaxLines,
 // kMaxIntersections, kMaxSplitRanges below. Overflow of any of them is flagged in LineResult and
-// drops the extra. Memory: the result below (~2.8 KB) plus ~6 KB of stack (chains, fit buffers).
+// drops the extra. Memory: the result below (~3.9 KB) plus ~6 KB of stack (chains, fit buffers).
 // Scaling: every product in the scan and the chaining stays in 32 bits (bounds in the source);
 // the floor-width test compares cross-multiplied rays of a per-frame affine ray table in 64 bits
 // (no division); fits and intersections use 64-bit sums.
@@ -70,7 +71,11 @@ inline constexpr int kMaxEdgePoints = kMaxScanLines;
 // Open chains at a time: a view holds a handful of lines (the paper's fields: at most about six in
 // view); 16 leaves room for noise chains.
 inline constexpr int kMaxChains = 16;
-inline constexpr int kMaxLines = 8;
+// Lines of one frame: 8 (the paper's fields show at most about six) dropped the last-fitted
+// lines in 4-16 of the 200 test frames of each lab seed (the centre circle's chords, short pieces
+// behind the nearest line and the cross scans' lines come last); at 12 none of the 2,400 frames of
+// seeds 1-12 is truncated (44 hold 9 or more, one 12). Intersections are every pair.
+inline constexpr int kMaxLines = 12;
 // Pending parts of one chain while it is split at corners: each split pushes two parts and pops
 // one, so a chain of n points needs at most n / (min_line_points - 1) + 1 entries; 16 covers the
 // longest chain (136 points) split into lines of at least 9 points, or any chain of 45 points at
@@ -106,6 +111,13 @@ struct LineParams {
   // first edge (1: all of them; 2, the default, halves the cost of the second edge: the lines
   // behind are farther, and chains bridge max_scan_gap = 2 scan lines).
   std::int32_t further_scan_every = 2;
+  // A scan line off that schedule goes on past its first edge as well when the scan line before
+  // it found a field line behind a field line: the second look is spent where a line behind is in
+  // view, which then gets the points of every scan line (the even scan lines give half, and the
+  // nearer line hides part of the rest). A border found behind does not count: the walk on to
+  // the wall is most of what further_scan_every 1 costs. Measured in docs/evaluation.md ("Lines,
+  // session 5").
+  bool further_after_behind = true;
   // Past a field line, the search for the next edge ends this many pixels beyond it (0: at the
   // horizon). The lines behind the nearest one lie close behind it in the image (a T's bar, the
   // other side of a box or circle); beyond 48 px the lab evaluation found no more (docs/

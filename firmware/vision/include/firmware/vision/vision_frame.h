@@ -56,7 +56,7 @@ struct FrameResult {
   ObjectList objects;
   LineResult lines;
 };
-AIBO_ERS7_SIZE(FrameResult, 3276);
+AIBO_ERS7_SIZE(FrameResult, 4412);
 
 // From a checked HAL frame (the OPEN-R binding and host_sim hand the firmware a hal::FrameView).
 FrameStatus process_frame(const hal::FrameView& frame, const CameraPose& pose,
