@@ -898,6 +898,54 @@ TEST(Lines, ABorderBehindAFieldLineDoesNotMakeTheNextScanLineLook) {
   EXPECT_GE(borders, 20);
 }
 
+TEST(Lines, ALineWhoseEndBendsOntoAnotherIsCutAtTheBend) {
+  // A line across the view (rows 99-101, edge points at row 100) that runs on for its last two
+  // scan lines onto another line at a small angle: half a pixel off at the first of them (rows
+  // 99-102), a pixel at the second (rows 100-102). Within the offset limit, so no corner split;
+  // the end bend cuts the two points off, and the line ends where it turned.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  auto out = std::make_unique<LineResult>();
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  // The scan lines meet the image at x = 3, 7, 11, ... (4 px apart): the line spans x 20-119, the
+  // bend the scan lines at x 123 and 127.
+  for (int x = 20; x < 130; ++x) {
+    const int top = x < 121 ? 99 : 99 + (x >= 125 ? 1 : 0);
+    const int bottom = x < 121 ? 101 : 102;
+    for (int y = top; y <= bottom; ++y) img->px[y][x] = label_index(Label::kWhite);
+  }
+  const auto the_line = [&]() -> const FieldLine* {
+    for (int k = 0; k < out->line_count; ++k)
+      if (std::fabs(out->lines[k].mean_y_q4 / 16.0 - 100) < 1.5) return &out->lines[k];
+    return nullptr;
+  };
+  p.end_bend_q4 = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  const FieldLine* off = the_line();
+  ASSERT_NE(off, nullptr);
+  const int off_points = off->points;
+  EXPECT_GE(std::max(off->x0_q4, off->x1_q4) / 16.0, 126.0);
+  p.end_bend_q4 = LineParams{}.end_bend_q4;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  const FieldLine* on = the_line();
+  ASSERT_NE(on, nullptr);
+  EXPECT_EQ(on->points, off_points - 2);
+  EXPECT_LE(std::max(on->x0_q4, on->x1_q4) / 16.0, 120.0);
+  EXPECT_LE(std::abs(on->dir_y_q14), 16);  // straight across again
+  // A straight line keeps its ends.
+  auto straight = field_image(52);
+  for (int x = 20; x < 130; ++x)
+    for (int y = 99; y <= 101; ++y) straight->px[y][x] = label_index(Label::kWhite);
+  ASSERT_EQ(detect_lines(*straight, cam, hz, p, *out), LineStatus::kOk);
+  const FieldLine* s = the_line();
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->points, off_points);
+  p.end_bend_q4 = -1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kBadParams);
+}
+
 TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
   // A painted line straight ahead of the robot runs along the scan lines up in the image: one
   // or two of them run inside it, so they give one edge point or none. The cross scans (along

@@ -916,11 +916,6 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
     }
   }
   if (sxx + syy == 0) return false;
-  // Principal axis angle: theta = atan2(2 Sxy, Sxx - Syy) / 2.
-  const std::int32_t twice = atan2_urad(2 * sxy, sxx - syy);
-  const std::int32_t theta = twice / 2;
-  out->dir_x_q14 = cos_q14(theta);
-  out->dir_y_q14 = sin_q14(theta);
   out->mean_x_q4 = static_cast<std::int32_t>(mx);
   out->mean_y_q4 = static_cast<std::int32_t>(my);
   // Smallest eigenvalue = ((Sxx + Syy) - sqrt((Sxx - Syy)^2 + 4 Sxy^2)) / 2: the residual energy.
@@ -941,6 +936,44 @@ bool fit_line(const std::int32_t* xs, const std::int32_t* ys, std::int32_t n, Fi
                                     ? fx::isqrt32(static_cast<std::uint32_t>(root_arg))
                                     : isqrt64(root_arg))
       << shift;
+  // Principal axis: the eigenvector of the larger eigenvalue lmax = (Sxx + Syy + root) / 2,
+  // (lmax - Syy, Sxy) or (Sxy, lmax - Sxx), doubled; the form whose first component carries
+  // lmax's root is taken (it cannot vanish unless the points have no direction at all). Its
+  // components are below 2^38; they are halved until below 2^15, which keeps 14 significant bits
+  // (the Q14 direction's own resolution) and the normalisation in 32 bits. Sign: x > 0, or x = 0
+  // and y > 0 (the atan2 convention of theta in (-pi/2, pi/2]).
+  {
+    std::int64_t vx = d >= 0 ? d + root : 2 * sxy;
+    std::int64_t vy = d >= 0 ? 2 * sxy : root - d;
+    if (vx < 0 || (vx == 0 && vy < 0)) {
+      vx = -vx;
+      vy = -vy;
+    }
+    if (vx == 0 && vy == 0) {
+      out->dir_x_q14 = kOneQ14;
+      out->dir_y_q14 = 0;
+    } else {
+      const std::int64_t m = vx > (vy < 0 ? -vy : vy) ? vx : (vy < 0 ? -vy : vy);
+      int sh = 0;
+      while ((m >> sh) >= (1 << 23)) sh += 8;
+      while ((m >> sh) >= (1 << 15)) ++sh;
+      // Both below 2^15 (magnitudes shifted: truncation towards zero, no library division): the
+      // squared length below 2^31, the scaled components below 2^29.
+      const auto ax = static_cast<std::int32_t>(vx >> sh);
+      const auto ay = static_cast<std::int32_t>(vy < 0 ? -((-vy) >> sh) : vy >> sh);
+      const auto len = static_cast<std::int32_t>(
+          fx::isqrt32(static_cast<std::uint32_t>(ax * ax + ay * ay)));
+      // len >= the larger component >= 2^14 > 0 (m >> sh >= 2^14 unless m < 2^15, and then
+      // m >= 1): rounded quotients, half away from zero.
+      const auto q14 = [len](std::int32_t c) {
+        const std::int32_t a = (c < 0 ? -c : c) * kOneQ14;
+        const std::int32_t q = (a + len / 2) / len;
+        return c < 0 ? -q : q;
+      };
+      out->dir_x_q14 = q14(ax);
+      out->dir_y_q14 = q14(ay);
+    }
+  }
   std::int64_t lmin = (sxx + syy - root) / 2;
   if (lmin < 0) lmin = 0;
   const std::uint64_t per_point =
@@ -1175,6 +1208,33 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
         continue;
       }
       if (!keep(fl)) continue;
+      // End bend (LineParams::end_bend_q4): a chain that ran on from one line onto another at a
+      // small angle (a far line meeting the line along the wall) fits within the limits, but its
+      // last two points lie off the line on one side, the outer one farther: the line is fitted
+      // again without them (and again, while its end still bends).
+      if (p.end_bend_q4 > 0 && n >= min_points + 2) {
+        const auto dist = [&](int m) {
+          return ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 - (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) /
+                 kOneQ14;
+        };
+        int trim_end = -1;
+        for (int end = 0; end < 2 && trim_end < 0; ++end) {
+          const int outer = end == 0 ? 0 : n - 1, inner = end == 0 ? 1 : n - 2;
+          const std::int32_t d_out = dist(outer), d_in = dist(inner);
+          if ((d_out > p.end_bend_q4 && d_in > 0 && d_out > d_in) ||
+              (d_out < -p.end_bend_q4 && d_in < 0 && d_out < d_in))
+            trim_end = end;
+        }
+        if (trim_end >= 0) {
+          if (depth + 1 > kMaxSplitRanges) {
+            out.lines_truncated = true;
+            continue;
+          }
+          stack[depth++] = trim_end == 0 ? Range{static_cast<std::int16_t>(r.first + 2), r.last}
+                                         : Range{r.first, static_cast<std::int16_t>(r.last - 2)};
+          continue;
+        }
+      }
       if (out.line_count >= kMaxLines) {
         out.lines_truncated = true;
         continue;
@@ -1212,7 +1272,8 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.max_edges_per_scan > kMaxEdgesPerScan || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
-      p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.intersection_margin_px < 0 ||
+      p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
+      p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
       p.intersection_on_px > p.intersection_reach_px || p.further_scan_every < 1 ||

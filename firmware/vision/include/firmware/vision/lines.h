@@ -174,6 +174,13 @@ struct LineParams {
   // degrees far away) is split there instead of reported bent past the corner; lab seeds 1-12
   // +9 line pieces standing, +3 walking, no false positive (docs/evaluation.md, "Lines, session 4").
   std::int32_t max_point_offset_q4 = 20;              // 1.25 px
+  // A fitted line whose two points at one end both lie off it on the same side, the outer one
+  // farther and more than this (Q4), is fitted again without them: a chain that ran on around a
+  // corner too shallow for the offset limit (a line meeting the far line along the wall at a T)
+  // is reported bent past the corner by a few pixels otherwise. 0: off. 0.5 px: lab seeds 1-12
+  // walking +5 pieces, standing unchanged, no false positive (docs/evaluation.md, "Lines,
+  // session 5").
+  std::int32_t end_bend_q4 = 8;
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   // Both lines of an intersection hold at least this many edge points.
   std::int32_t min_intersection_points = 6;
