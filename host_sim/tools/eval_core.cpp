@@ -230,6 +230,7 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_BEHIND_POINTS")) p.lines.min_behind_line_points = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_AFTER_BEHIND")) p.lines.further_after_behind = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_END_BEND_Q4")) p.lines.end_bend_q4 = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_GAP_ENDS")) p.lines.drop_gap_ends = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_REACH")) p.lines.further_reach_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_OFFSET_Q4")) p.lines.max_point_offset_q4 = std::atoi(e);

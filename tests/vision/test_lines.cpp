@@ -946,6 +946,41 @@ TEST(Lines, ALineWhoseEndBendsOntoAnotherIsCutAtTheBend) {
   EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kBadParams);
 }
 
+TEST(Lines, AChainEndAcrossASkippedScanLineIsLeftOut) {
+  // A line across the view (rows 99-101) over x 20-112, then nothing on the scan line at x 115
+  // and a short piece on its extension at x 118-120 (the bar of a T seen beyond the junction).
+  // The chain bridges the gap; by default its point beyond the gap is not fitted, and the line
+  // ends at the last scan line that saw it.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 20; x < 121; ++x) {
+    if (x > 112 && x < 118) continue;
+    for (int y = 99; y <= 101; ++y) img->px[y][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  const auto far_end = [&]() {
+    for (int k = 0; k < out->line_count; ++k)
+      if (std::fabs(out->lines[k].mean_y_q4 / 16.0 - 100) < 1.5)
+        return std::max(out->lines[k].x0_q4, out->lines[k].x1_q4) / 16.0;
+    return -1.0;
+  };
+  p.drop_gap_ends = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_GE(far_end(), 118.0);
+  p.drop_gap_ends = true;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_GT(far_end(), 100.0);
+  EXPECT_LE(far_end(), 112.0);
+  // Without the gap the line keeps its end.
+  for (int x = 113; x < 118; ++x)
+    for (int y = 99; y <= 101; ++y) img->px[y][x] = label_index(Label::kWhite);
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_GE(far_end(), 118.0);
+}
+
 TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
   // A painted line straight ahead of the robot runs along the scan lines up in the image: one
   // or two of them run inside it, so they give one edge point or none. The cross scans (along

@@ -1150,7 +1150,24 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
     };
     Range stack[kMaxSplitRanges];
     int depth = 0;
-    stack[depth++] = Range{0, static_cast<std::int16_t>(c.count - 1)};
+    {
+      // A chain's end point across a skipped scan line (LineParams::drop_gap_ends): the scan line
+      // in between found no point there, so the line may well have ended; at a T the point
+      // beyond is the bar's, on the stem's extension. (c.count > min_points >= 3: gap(f1 - 2)
+      // and gap(f0 + 1) are members of the chain.)
+      std::int16_t f0 = 0, f1 = static_cast<std::int16_t>(c.count - 1);
+      // Scan lines from member i to member i + 1.
+      const auto gap = [&](int i) {
+        return out.edges[c.members[i + 1]].scan - out.edges[c.members[i]].scan;
+      };
+      // The gap must be wider than the chain's next step: a chain of every second scan line (the
+      // edges behind a line with further_after_behind off) has gaps of 2 throughout.
+      if (p.drop_gap_ends && c.count > min_points) {
+        if (gap(f1 - 1) > 1 && gap(f1 - 1) > gap(f1 - 2)) --f1;
+        if (f1 - f0 + 1 > min_points && gap(f0) > 1 && gap(f0) > gap(f0 + 1)) ++f0;
+      }
+      stack[depth++] = Range{f0, f1};
+    }
     while (depth > 0) {
       const Range r = stack[--depth];
       const int n = r.last - r.first + 1;

@@ -181,6 +181,13 @@ struct LineParams {
   // walking +5 pieces, standing unchanged, no false positive (docs/evaluation.md, "Lines,
   // session 5").
   std::int32_t end_bend_q4 = 8;
+  // A chain's first or last point that lies beyond a scan line without a point of the chain
+  // (chains bridge max_scan_gap) is left out of its fit while the rest still has the points it
+  // needs: where a line ends at a T, the scan line through the junction sees the bar and the one
+  // after it a point of the bar on the line's extension, which stretched the line past its end.
+  // Lab seeds 1-12: standing +6 pieces, walking -1, no false positive (docs/evaluation.md,
+  // "Lines, session 5").
+  bool drop_gap_ends = true;
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   // Both lines of an intersection hold at least this many edge points.
   std::int32_t min_intersection_points = 6;
