@@ -393,6 +393,32 @@ TEST(Objects, AnOccluderBesideAGoalHidesItsSide) {
   EXPECT_EQ(find(alone.recognise(), ObjectType::kGoalBlue), nullptr);
 }
 
+TEST(Objects, ABandWhoseBottomTheBorderCutsIsNoGoalNarrowerThanAGoalUnderItsTop) {
+  // Chin up 22 degrees, the horizon just below the image: all of the box lies above the camera. A
+  // goal's top, 320 mm high, 25 px above the horizon puts the goal within about a metre (with
+  // 10 px of slack under 1.3 m), where it is at least its 320 mm depth wide: over 45 px. A beacon's
+  // top band cut by the bottom border (seed 7 of the lab scenario) is 8 px wide.
+  const std::int32_t nod = 383972;
+  const CameraFrame cam = camera_frame(CameraPose{0, 0, nod, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const int row = (hz.v_at_left_q4 + hz.v_at_right_q4) / 32;
+  ASSERT_GT(row, 161);
+  ASSERT_LT(row, 180);
+  ASSERT_LT(cam.pos_dmm[2], 3000);  // below a goal's top
+  Scene band;
+  band.box(100, row - 25, 107, 159, Label::kBlue);
+  EXPECT_EQ(find(band.recognise(0, nod), ObjectType::kGoalBlue), nullptr);
+  // A goal's front there, cut by the border the same way.
+  Scene goal;
+  goal.box(40, row - 25, 159, 159, Label::kBlue);
+  EXPECT_NE(find(goal.recognise(0, nod), ObjectType::kGoalBlue), nullptr);
+  // Beside a robot the goal's width is not seen, and the band is not judged by it.
+  Scene beside;
+  beside.box(100, row - 25, 107, 159, Label::kBlue);
+  beside.box(109, row - 40, 150, 159, Label::kRed);
+  EXPECT_NE(find(beside.recognise(0, nod), ObjectType::kGoalBlue), nullptr);
+}
+
 TEST(Objects, ABallShowsNoRobotColourInsideItsDisc) {
   // A robot's red that the light made partly orange: an orange disc with red in its middle.
   Scene patch;

@@ -293,6 +293,53 @@ bool narrower_than_any_goal_view(const CameraFrame& cam, const Horizon& hz, cons
   return w_hi * p.goal_height_mm < narrowest_goal_view_mm(p, d_lo_mm) * h_lo;
 }
 
+// A box of goal colour seen whole across, with its top in view and its bottom hidden or cut by the
+// border, that is narrower than a goal can look from as far as its top allows: a goal's top lies
+// at goal_height_mm, so the pixel ray through the top edge meets that height at the goal's
+// distance. The farthest it can be: the ray through the top edge moved by two pixels (blur), the
+// horizon's tolerance (the pose's error) and the roll across half the box (the top edge at the
+// centre column lies lower than the box's top by up to that), each way; a ray that then misses the
+// height, or meets it beyond kMaxRangeMm, leaves the distance unbounded and the box unjudged. At
+// that distance the goal is at least its narrowest view wide, at a depth from the camera of at
+// most the floor distance plus the height difference (a wider look). The box's own width with
+// the roll is bounded as in narrower_than_any_goal_view, from the seen height (a taller object
+// looks narrower there). A beacon's band over a pole the border or a robot cuts: its top lies
+// 80 mm above a goal's, which puts the goal far nearer, and it is 100 mm wide.
+bool narrower_than_goal_below_its_top(const CameraFrame& cam, const Horizon& hz, const Box& b,
+                                      std::int32_t u_q4, const ObjectParams& p) {
+  if (!hz.valid || p.goal_height_mm <= 0 || p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 ||
+      cam.model.fx_q4 <= 0)
+    return false;
+  const std::int64_t c = -static_cast<std::int64_t>(hz.up_y_q14);
+  const std::int64_t s = hz.up_x_q14 < 0 ? -static_cast<std::int64_t>(hz.up_x_q14) : hz.up_x_q14;
+  if (c <= 0 || c > 2 * kOneQ14 || s > 2 * kOneQ14) return false;
+  const std::int64_t det_q28 = c * c - s * s;
+  if (det_q28 * 2 < static_cast<std::int64_t>(kOneQ14) * kOneQ14) return false;
+  const std::int64_t t = 2 * kExtentTolerancePx;
+  const std::int64_t bw = b.w(), bh = b.h();
+  const std::int64_t w_hi = (bw + t) * c - (bh > t ? bh - t : 0) * s;
+  if (w_hi <= 0) return true;
+  // Q4 px: blur, the horizon's tolerance, the roll over half the box (s / c <= 1 here).
+  const std::int64_t slack_q4 =
+      t * 16 + p.horizon_margin_q4 + div_round(bw * 8 * s, c);
+  const std::int64_t top_q4 = static_cast<std::int64_t>(b.y0) * 16 - 8;
+  std::int64_t far_mm = 0;
+  for (const std::int64_t v : {top_q4 - slack_q4, top_q4 + slack_q4}) {
+    std::int32_t x = 0, y = 0;
+    if (v < -(std::int64_t{1} << 24) || v > (std::int64_t{1} << 24) ||  // far outside the image
+        !ray_to_height(cam, u_q4, static_cast<std::int32_t>(v), p.goal_height_mm, &x, &y))
+      return false;
+    far_mm = std::max<std::int64_t>(far_mm, static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(
+        static_cast<std::int64_t>(x) * x + static_cast<std::int64_t>(y) * y))));
+  }
+  const std::int64_t dz_dmm = static_cast<std::int64_t>(p.goal_height_mm) * 10 - cam.pos_dmm[2];
+  const std::int64_t depth_mm = far_mm + (dz_dmm < 0 ? -dz_dmm : dz_dmm) / 10 + 1;
+  // w_hi / det px (w_hi Q14 px times c, det Q28) against fx * narrowest / depth px: at most
+  // 2^22 * 2^14 * 2^4 * 2^15 and 2^12 * 2^10 * 2^29, inside 63 bits.
+  return w_hi * kOneQ14 * 16 * depth_mm < static_cast<std::int64_t>(cam.model.fx_q4) *
+                                    narrowest_goal_view_mm(p, far_mm) * det_q28;
+}
+
 // A ball is one colour: the square inscribed in its disc (its box's middle, rounded inwards to at
 // least a pixel from the edges) shows none of a robot's colours. Orange among red there is a
 // robot's red that the light made partly orange, split between the two labels. A box cut by the
@@ -567,6 +614,9 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
         continue;
       if (!open.bottom && labels != nullptr && on_white_pole(*labels, b, width, height)) continue;
       if (!open.any() && narrower_than_any_goal_view(cam, hz, b, p)) continue;
+      if (open.bottom && !open.top && !open.sides() &&
+          narrower_than_goal_below_its_top(cam, hz, b, static_cast<std::int32_t>(cx), p))
+        continue;
       const std::uint32_t area = static_cast<std::uint32_t>(b.w() * b.h());
       std::uint32_t prob = density_conf(std::min(pixels + hidden, area), b, p.goal_density_q8);
       if (!open.any())

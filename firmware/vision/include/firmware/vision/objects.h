@@ -21,6 +21,9 @@
 // A goal is seen from the field in front of it, so from beyond goal_view_offset_mm it shows its
 // front: a box of goal colour, all edges seen, narrower in units of its known height than the
 // narrowest view of the goal from its distance is something else of that colour (a 300 mm cube).
+// With only its bottom hidden or cut by the border, the ray through its top edge meets the goal's
+// height at its farthest distance, and a box narrower than a goal there is something else (a
+// beacon's band over the bottom border).
 // A ball is one colour: robot colours inside its disc make it a robot's patch.
 // Occlusion: a goal seen behind a robot or the ball is assembled from its pieces on either side
 // of the occluder, and the occluder's share of the box counts towards the goal's density; an
