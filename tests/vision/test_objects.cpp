@@ -405,18 +405,50 @@ TEST(Objects, ABandWhoseBottomTheBorderCutsIsNoGoalNarrowerThanAGoalUnderItsTop)
   ASSERT_GT(row, 161);
   ASSERT_LT(row, 180);
   ASSERT_LT(cam.pos_dmm[2], 3000);  // below a goal's top
+  // How little of a goal a box shows is another rule (TooLittleOfAGoalInView...): off here.
+  ObjectParams any;
+  any.goal_min_seen_q8 = 0;
+  const CameraPose pose{0, 0, nod, 0, 0};
   Scene band;
   band.box(100, row - 25, 107, 159, Label::kBlue);
-  EXPECT_EQ(find(band.recognise(0, nod), ObjectType::kGoalBlue), nullptr);
+  EXPECT_EQ(find(band.recognise_pose(pose, any), ObjectType::kGoalBlue), nullptr);
   // A goal's front there, cut by the border the same way.
   Scene goal;
   goal.box(40, row - 25, 159, 159, Label::kBlue);
-  EXPECT_NE(find(goal.recognise(0, nod), ObjectType::kGoalBlue), nullptr);
+  EXPECT_NE(find(goal.recognise_pose(pose, any), ObjectType::kGoalBlue), nullptr);
   // Beside a robot the goal's width is not seen, and the band is not judged by it.
   Scene beside;
   beside.box(100, row - 25, 107, 159, Label::kBlue);
   beside.box(109, row - 40, 150, 159, Label::kRed);
-  EXPECT_NE(find(beside.recognise(0, nod), ObjectType::kGoalBlue), nullptr);
+  EXPECT_NE(find(beside.recognise_pose(pose, any), ObjectType::kGoalBlue), nullptr);
+}
+
+TEST(Objects, TooLittleOfAGoalInViewUnderItsTopIsNoGoal) {
+  // Head level (camera about 250 mm high): a goal's top 30 px above the horizon puts it within
+  // about 0.8 m even with 10 px of slack, where it covers at least 80 x 80 px. A beacon's band in
+  // the top right corner with a robot below hiding its partner (seed 9 of the lab scenario): 14 x
+  // 18 px, under a fifth of that.
+  const int hz = horizon_row(0);
+  ASSERT_LT(camera_height_mm(0), 300.0);
+  auto corner = [&](Scene& s, int x0, int robot_top) {
+    s.box(x0, hz - 30, 207, robot_top - 1, Label::kYellow);
+    s.box(18, robot_top, 207, 159, Label::kRed);
+    s.box(18, robot_top - 1, 100, robot_top - 1, Label::kRed);  // its head a row higher
+  };
+  Scene band;
+  corner(band, 194, hz - 12);
+  const ObjectList bl = band.recognise(0);
+  EXPECT_EQ(find(bl, ObjectType::kGoalYellow), nullptr);
+  EXPECT_NE(find(bl, ObjectType::kRobotRed), nullptr);
+  // Without the rule it is a goal: nothing else tells it from a goal's corner.
+  ObjectParams any;
+  any.goal_min_seen_q8 = 0;
+  EXPECT_NE(find(band.recognise_pose(CameraPose{0, 0, 0, 0, 0}, any), ObjectType::kGoalYellow),
+            nullptr);
+  // More of a goal over the robot: 88 x 40 px.
+  Scene goal;
+  corner(goal, 120, hz + 10);
+  EXPECT_NE(find(goal.recognise(0), ObjectType::kGoalYellow), nullptr);
 }
 
 TEST(Objects, ABallShowsNoRobotColourInsideItsDisc) {

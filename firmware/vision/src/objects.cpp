@@ -254,24 +254,37 @@ std::int64_t narrowest_goal_view_mm(const ObjectParams& p, std::int64_t distance
   return std::min(width, (width * cos_q14 + depth * sin_q14) >> 14);
 }
 
+// The roll from the horizon: cos c and |sin| s, Q14, and c^2 - s^2, Q28. A rolled object's
+// bounding box W x H has the object's own extents w = (W c - H s) / (c^2 - s^2) and
+// h = (H c - W s) / (c^2 - s^2). Not usable beyond 30 degrees (c^2 - s^2 < 1/2 amplifies the pixel
+// errors of the box's edges more than twice), nor from anything but a unit vector
+// (compute_horizon's).
+struct Roll {
+  bool usable;
+  std::int64_t c, s, det_q28;
+};
+Roll roll_of(const Horizon& hz) {
+  Roll r{false, -static_cast<std::int64_t>(hz.up_y_q14),
+         hz.up_x_q14 < 0 ? -static_cast<std::int64_t>(hz.up_x_q14) : hz.up_x_q14, 0};
+  if (!hz.valid || r.c <= 0 || r.c > 2 * kOneQ14 || r.s > 2 * kOneQ14) return r;
+  r.det_q28 = r.c * r.c - r.s * r.s;
+  r.usable = r.det_q28 * 2 >= static_cast<std::int64_t>(kOneQ14) * kOneQ14;
+  return r;
+}
+
 // A box of goal colour with all four edges seen that is narrower than a goal can look from the
 // field: its width in units of its height (known, goal_height_mm) against the narrowest view at the
-// nearest distance its height allows. The box is the rolled object's bounding box: with the roll
-// from the horizon (cos c, sin s) the object's own extents are w = (W c - H s) / (c^2 - s^2) and
-// h = (H c - W s) / (c^2 - s^2), and each of the box's edges may be a pixel off (blur, mixed
-// pixels: two per extent here, where a wrong "no" loses a goal). Not judged for a roll beyond 30
-// degrees (c^2 - s^2 < 1/2 amplifies the pixel errors more than twice) or an unusable size.
+// nearest distance its height allows. Each of the box's edges may be a pixel off (blur, mixed
+// pixels: two per extent here, where a wrong "no" loses a goal). Not judged for an unusable roll
+// or size.
 bool narrower_than_any_goal_view(const CameraFrame& cam, const Horizon& hz, const Box& b,
                                  const ObjectParams& p) {
-  if (!hz.valid || p.goal_height_mm <= 0 || p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 ||
+  if (p.goal_height_mm <= 0 || p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 ||
       cam.model.fy_q4 <= 0)
     return false;
-  const std::int64_t c = -static_cast<std::int64_t>(hz.up_y_q14);
-  const std::int64_t s = hz.up_x_q14 < 0 ? -static_cast<std::int64_t>(hz.up_x_q14) : hz.up_x_q14;
-  // A unit vector (compute_horizon's); anything else is not a horizon to measure along.
-  if (c <= 0 || c > 2 * kOneQ14 || s > 2 * kOneQ14) return false;
-  const std::int64_t det_q28 = c * c - s * s;
-  if (det_q28 * 2 < static_cast<std::int64_t>(kOneQ14) * kOneQ14) return false;
+  const Roll r = roll_of(hz);
+  if (!r.usable) return false;
+  const std::int64_t c = r.c, s = r.s, det_q28 = r.det_q28;
   const std::int64_t t = 2 * kExtentTolerancePx;
   const std::int64_t bw = b.w(), bh = b.h();
   const auto pos = [](std::int64_t v) { return v > 0 ? v : 0; };
@@ -293,51 +306,84 @@ bool narrower_than_any_goal_view(const CameraFrame& cam, const Horizon& hz, cons
   return w_hi * p.goal_height_mm < narrowest_goal_view_mm(p, d_lo_mm) * h_lo;
 }
 
-// A box of goal colour seen whole across, with its top in view and its bottom hidden or cut by the
-// border, that is narrower than a goal can look from as far as its top allows: a goal's top lies
-// at goal_height_mm, so the pixel ray through the top edge meets that height at the goal's
-// distance. The farthest it can be: the ray through the top edge moved by two pixels (blur), the
-// horizon's tolerance (the pose's error) and the roll across half the box (the top edge at the
-// centre column lies lower than the box's top by up to that), each way; a ray that then misses the
-// height, or meets it beyond kMaxRangeMm, leaves the distance unbounded and the box unjudged. At
-// that distance the goal is at least its narrowest view wide, at a depth from the camera of at
-// most the floor distance plus the height difference (a wider look). The box's own width with
-// the roll is bounded as in narrower_than_any_goal_view, from the seen height (a taller object
-// looks narrower there). A beacon's band over a pole the border or a robot cuts: its top lies
-// 80 mm above a goal's, which puts the goal far nearer, and it is 100 mm wide.
-bool narrower_than_goal_below_its_top(const CameraFrame& cam, const Horizon& hz, const Box& b,
-                                      std::int32_t u_q4, const ObjectParams& p) {
-  if (!hz.valid || p.goal_height_mm <= 0 || p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 ||
-      cam.model.fx_q4 <= 0)
-    return false;
-  const std::int64_t c = -static_cast<std::int64_t>(hz.up_y_q14);
-  const std::int64_t s = hz.up_x_q14 < 0 ? -static_cast<std::int64_t>(hz.up_x_q14) : hz.up_x_q14;
-  if (c <= 0 || c > 2 * kOneQ14 || s > 2 * kOneQ14) return false;
-  const std::int64_t det_q28 = c * c - s * s;
-  if (det_q28 * 2 < static_cast<std::int64_t>(kOneQ14) * kOneQ14) return false;
-  const std::int64_t t = 2 * kExtentTolerancePx;
-  const std::int64_t bw = b.w(), bh = b.h();
-  const std::int64_t w_hi = (bw + t) * c - (bh > t ? bh - t : 0) * s;
-  if (w_hi <= 0) return true;
+// An extent of size_mm at depth_mm in the image, Q4 px: f size / depth, at most 2^20 (far more
+// than any image, which keeps products of two below 2^40; a larger one only judges more mildly).
+std::int64_t least_extent_q4(std::int32_t f_q4, std::int64_t size_mm, std::int64_t depth_mm) {
+  if (f_q4 <= 0 || size_mm <= 0 || depth_mm <= 0) return 0;
+  return std::min<std::int64_t>(static_cast<std::int64_t>(f_q4) * size_mm / depth_mm,
+                                std::int64_t{1} << 20);
+}
+
+// The farthest a goal can be whose top edge is the box's top: a goal's top lies at
+// goal_height_mm, so the pixel ray through the top edge meets that height at the goal's distance.
+// The ray through the top edge is moved by two pixels (blur), the horizon's tolerance (the pose's
+// error) and the roll across half the box (the top edge at the centre column lies lower than the
+// box's top by up to that), each way; the farther of the two is the bound (the distance changes
+// monotonically between them). A ray that then misses the height, or meets it beyond kMaxRangeMm,
+// leaves the distance unbounded: false. far_mm is the floor distance, depth_mm a bound on the
+// depth from the camera (the floor distance plus the height difference), which sizes the goal
+// in the image at its smallest.
+bool farthest_goal_under_top(const CameraFrame& cam, const Roll& r, const Box& b,
+                             std::int32_t u_q4, const ObjectParams& p, std::int64_t* far_mm,
+                             std::int64_t* depth_mm) {
+  if (!r.usable || p.goal_height_mm <= 0) return false;
   // Q4 px: blur, the horizon's tolerance, the roll over half the box (s / c <= 1 here).
-  const std::int64_t slack_q4 =
-      t * 16 + p.horizon_margin_q4 + div_round(bw * 8 * s, c);
+  const std::int64_t slack_q4 = 2 * kExtentTolerancePx * 16 + p.horizon_margin_q4 +
+                                div_round(static_cast<std::int64_t>(b.w()) * 8 * r.s, r.c);
   const std::int64_t top_q4 = static_cast<std::int64_t>(b.y0) * 16 - 8;
-  std::int64_t far_mm = 0;
+  std::int64_t far = 0;
   for (const std::int64_t v : {top_q4 - slack_q4, top_q4 + slack_q4}) {
     std::int32_t x = 0, y = 0;
     if (v < -(std::int64_t{1} << 24) || v > (std::int64_t{1} << 24) ||  // far outside the image
         !ray_to_height(cam, u_q4, static_cast<std::int32_t>(v), p.goal_height_mm, &x, &y))
       return false;
-    far_mm = std::max<std::int64_t>(far_mm, static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(
+    far = std::max<std::int64_t>(far, static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(
         static_cast<std::int64_t>(x) * x + static_cast<std::int64_t>(y) * y))));
   }
   const std::int64_t dz_dmm = static_cast<std::int64_t>(p.goal_height_mm) * 10 - cam.pos_dmm[2];
-  const std::int64_t depth_mm = far_mm + (dz_dmm < 0 ? -dz_dmm : dz_dmm) / 10 + 1;
-  // w_hi / det px (w_hi Q14 px times c, det Q28) against fx * narrowest / depth px: at most
-  // 2^22 * 2^14 * 2^4 * 2^15 and 2^12 * 2^10 * 2^29, inside 63 bits.
-  return w_hi * kOneQ14 * 16 * depth_mm < static_cast<std::int64_t>(cam.model.fx_q4) *
-                                    narrowest_goal_view_mm(p, far_mm) * det_q28;
+  *far_mm = far;
+  *depth_mm = far + (dz_dmm < 0 ? -dz_dmm : dz_dmm) / 10 + 1;
+  return true;
+}
+
+// A box of goal colour seen whole across, with its top in view and its bottom hidden or cut by the
+// border, that is narrower than a goal can look from as far as its top allows: at that distance
+// the goal is at least its narrowest view wide (at its largest depth). The box's own width with
+// the roll as in narrower_than_any_goal_view, from the seen height (a taller object looks
+// narrower there). A beacon's band over a pole the border or a robot cuts: its top lies 80 mm
+// above a goal's, which puts the goal far nearer, and it is 100 mm wide.
+bool narrower_than_goal_below_its_top(const CameraFrame& cam, const Roll& r, const Box& b,
+                                      std::int64_t far_mm, std::int64_t depth_mm,
+                                      const ObjectParams& p) {
+  if (p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 || cam.model.fx_q4 <= 0 || !r.usable)
+    return false;
+  const std::int64_t t = 2 * kExtentTolerancePx;
+  const std::int64_t bh = b.h();
+  const std::int64_t w_hi = (b.w() + t) * r.c - (bh > t ? bh - t : 0) * r.s;
+  if (w_hi <= 0) return true;
+  // w_hi / det px (w_hi Q14 px times c, det Q28) against the goal's least width there:
+  // below 2^24 * 2^18 and 2^20 * 2^30.
+  const std::int64_t least_q4 = least_extent_q4(cam.model.fx_q4, narrowest_goal_view_mm(p, far_mm),
+                                                depth_mm);
+  return w_hi * kOneQ14 * 16 < least_q4 * r.det_q28;
+}
+
+// Too little of a goal in view to tell it from another object of its colour: its box, top edge
+// seen, covers less than goal_min_seen_q8 of the least a goal can cover as far as its top allows
+// (its narrowest view by its height at its largest depth). A beacon's band whose partner a robot
+// hides, in a corner of the image, is a goal's top corner with the rest out of view or behind
+// the robot, and a goal's corner is what it would be least often.
+bool too_little_of_a_goal_in_view(const CameraFrame& cam, const Box& b, std::int64_t far_mm,
+                                  std::int64_t depth_mm, const ObjectParams& p) {
+  if (p.goal_width_mm <= 0 || p.goal_depth_mm <= 0 || cam.model.fx_q4 <= 0 ||
+      cam.model.fy_q4 <= 0 || depth_mm <= 0)
+    return false;
+  // Q8 share: the box's area (below 2^16) times 2^16 against the share times both extents.
+  const std::int64_t area = static_cast<std::int64_t>(b.w()) * b.h();
+  const std::int64_t w_q4 = least_extent_q4(cam.model.fx_q4, narrowest_goal_view_mm(p, far_mm), depth_mm);
+  const std::int64_t h_q4 = least_extent_q4(cam.model.fy_q4, p.goal_height_mm, depth_mm);
+  return area * 256 * 256 < static_cast<std::int64_t>(std::min<std::uint16_t>(p.goal_min_seen_q8, 256)) *
+                                w_q4 * h_q4;
 }
 
 // A ball is one colour: the square inscribed in its disc (its box's middle, rounded inwards to at
@@ -388,6 +434,7 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
   auto above = [&](std::int32_t u_q4, std::int32_t v_q4) {
     return height_above_horizon_q4(hz, width, u_q4, v_q4);
   };
+  const Roll roll = roll_of(hz);
   Candidates bins[kBins];
   bin_regions(rl, p, bins);
   const std::int32_t tol = kExtentTolerancePx;
@@ -614,8 +661,13 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
         continue;
       if (!open.bottom && labels != nullptr && on_white_pole(*labels, b, width, height)) continue;
       if (!open.any() && narrower_than_any_goal_view(cam, hz, b, p)) continue;
-      if (open.bottom && !open.top && !open.sides() &&
-          narrower_than_goal_below_its_top(cam, hz, b, static_cast<std::int32_t>(cx), p))
+      std::int64_t far_mm = 0, depth_mm = 0;
+      if (!open.top && open.any() &&
+          farthest_goal_under_top(cam, roll, b, static_cast<std::int32_t>(cx), p, &far_mm,
+                                  &depth_mm) &&
+          ((open.bottom && !open.sides() &&
+            narrower_than_goal_below_its_top(cam, roll, b, far_mm, depth_mm, p)) ||
+           too_little_of_a_goal_in_view(cam, b, far_mm, depth_mm, p)))
         continue;
       const std::uint32_t area = static_cast<std::uint32_t>(b.w() * b.h());
       std::uint32_t prob = density_conf(std::min(pixels + hidden, area), b, p.goal_density_q8);
