@@ -231,10 +231,14 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_AFTER_BEHIND")) p.lines.further_after_behind = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_END_BEND_Q4")) p.lines.end_bend_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_GAP_ENDS")) p.lines.drop_gap_ends = std::atoi(e) != 0;
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_SHORT_CORNER")) p.lines.keep_short_corner = std::atoi(e) != 0;
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_START_SLOPE")) p.lines.chain_start_slope = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_HIDDEN_GAPS")) p.lines.hidden_gap_chains = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_REACH")) p.lines.further_reach_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_OFFSET_Q4")) p.lines.max_point_offset_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_RESIDUAL_Q4")) p.lines.max_residual_q4 = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_MIN_POINTS")) p.lines.min_line_points = std::atoi(e);
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
   bool goal_seen = false, robot_seen = false;

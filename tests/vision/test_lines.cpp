@@ -616,7 +616,9 @@ TEST(Lines, IntersectionsNeedARightAngleOnTheFloorAndOneSegmentThroughTheCrossin
   paint_floor_segment(gap.get(), cam, 500 - 30 * 0.7071, 30 * 0.7071, 300, 200, 12.5);
   paint_floor_segment(gap.get(), cam, 500 - 30 * 0.7071, -30 * 0.7071, 300, -200, 12.5);
   ASSERT_EQ(detect_lines(*gap, cam, hz, LineParams{}, *out), LineStatus::kOk);
-  ASSERT_EQ(out->line_count, 2);
+  // The left arm's chain bends where its end blurs and is split there; its last four points,
+  // the split's point kept (keep_short_corner), are a third, short line along the arm's end.
+  ASSERT_EQ(out->line_count, 3);
   EXPECT_EQ(out->intersection_count, 0);
   LineParams far;
   far.intersection_on_px = far.intersection_reach_px;
@@ -979,6 +981,132 @@ TEST(Lines, AChainEndAcrossASkippedScanLineIsLeftOut) {
     for (int y = 99; y <= 101; ++y) img->px[y][x] = label_index(Label::kWhite);
   ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
   EXPECT_GE(far_end(), 118.0);
+}
+
+// The columns of the scan lines up (head tilted 10 degrees down, no roll: vertical scan lines),
+// from the edge points of a line across the whole view.
+std::vector<int> scan_columns(const CameraFrame& cam, const Horizon& hz) {
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x)
+    for (int y = 119; y <= 122; ++y) img->px[y][x] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  std::vector<int> cols(kMaxScanLines, -1);
+  for (int i = 0; i < out->edge_count; ++i)
+    cols[static_cast<std::size_t>(out->edges[i].scan)] = out->edges[i].x_q4 / 16;
+  return cols;
+}
+
+TEST(Lines, AChainWhoseGapsANearerLineHidIsFittedFromFewerPoints) {
+  // A short piece of a far line (rows 79-80) that five scan lines cross, and a nearer line (rows
+  // 89-92) seen only where the second and fourth of them run: those stop at it (off the
+  // every-second schedule, and the scan line before found the piece as its first edge, not behind
+  // another), so the piece yields three points, one scan line apart - what a line behind gives.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const std::vector<int> cols = scan_columns(cam, hz);
+  int first = -1;  // an even scan line (on the schedule) with four more after it
+  for (int k = 20; k < 40 && first < 0; k += 2)
+    if (cols[static_cast<std::size_t>(k)] > 0 && cols[static_cast<std::size_t>(k + 4)] > 0)
+      first = k;
+  ASSERT_GE(first, 0);
+  const int x0 = cols[static_cast<std::size_t>(first)], x4 = cols[static_cast<std::size_t>(first + 4)];
+  auto img = field_image(52);
+  for (int x = x0 - 1; x <= x4 + 1; ++x)
+    for (int y = 79; y <= 80; ++y) img->px[y][x] = label_index(Label::kWhite);
+  for (int k : {first + 1, first + 3})
+    for (int x = cols[static_cast<std::size_t>(k)] - 1; x <= cols[static_cast<std::size_t>(k)] + 1; ++x)
+      for (int y = 89; y <= 92; ++y) img->px[y][x] = label_index(Label::kWhite);
+  auto out = std::make_unique<LineResult>();
+  const auto piece_lines = [&] {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k)
+      n += std::fabs(out->lines[k].mean_y_q4 / 16.0 - 80) < 1.5 ? 1 : 0;
+    return n;
+  };
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  int far = 0, near = 0;
+  for (int i = 0; i < out->edge_count; ++i) {
+    const double y = out->edges[i].y_q4 / 16.0;
+    far += std::fabs(y - 80) < 1.5 ? 1 : 0;
+    near += std::fabs(y - 91) < 1.5 ? 1 : 0;
+  }
+  EXPECT_EQ(far, 3);
+  EXPECT_EQ(near, 2);
+  EXPECT_EQ(piece_lines(), 1);
+  // The same three points with scan lines between that saw nothing nearer (the nearer line's
+  // pieces moved above the far line: those scan lines stop at them, farther than the piece) are
+  // no evidence of a hidden line: too few.
+  {
+    auto moved = field_image(52);
+    for (int x = x0 - 1; x <= x4 + 1; ++x)
+      for (int y = 79; y <= 80; ++y) moved->px[y][x] = label_index(Label::kWhite);
+    for (int k : {first + 1, first + 3})
+      for (int x = cols[static_cast<std::size_t>(k)] - 1; x <= cols[static_cast<std::size_t>(k)] + 1; ++x)
+        for (int y = 69; y <= 70; ++y) moved->px[y][x] = label_index(Label::kWhite);
+    for (int k : {first + 1, first + 3})
+      for (int x = cols[static_cast<std::size_t>(k)] - 1; x <= cols[static_cast<std::size_t>(k)] + 1; ++x)
+        for (int y = 79; y <= 80; ++y) moved->px[y][x] = label_index(Label::kGreen);
+    ASSERT_EQ(detect_lines(*moved, cam, hz, p, *out), LineStatus::kOk);
+    EXPECT_EQ(piece_lines(), 0);
+  }
+  // Off, three points are too few for a chain that is not all behind a line.
+  LineParams off = p;
+  off.hidden_gap_chains = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kOk);
+  EXPECT_EQ(piece_lines(), 0);
+  // A first step as steep as 3 scan spacings (the old limit) joins the piece's first point to the
+  // nearer line's point 10 px lower on the next scan line, and neither line has a chain left.
+  LineParams steep = p;
+  steep.chain_start_slope = 3;
+  ASSERT_EQ(detect_lines(*img, cam, hz, steep, *out), LineStatus::kOk);
+  EXPECT_EQ(piece_lines(), 0);
+  steep.chain_start_slope = 9;  // beyond kMaxChainStartSlope
+  EXPECT_EQ(detect_lines(*img, cam, hz, steep, *out), LineStatus::kBadParams);
+}
+
+TEST(Lines, ACornerPointStaysWithAPartTooShortWithoutIt) {
+  // A line over four scan lines meeting a long one at 35 degrees at its fourth: the chain runs
+  // round the corner, fits badly, and is split at the corner point. Left out of both parts, it
+  // leaves the short line three points, too few; kept with that part, the short line fits.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const std::vector<int> cols = scan_columns(cam, hz);
+  const int k0 = 10;
+  const int xa = cols[static_cast<std::size_t>(k0)], xc = cols[static_cast<std::size_t>(k0 + 3)];
+  ASSERT_GT(xa, 0);
+  ASSERT_GT(xc, xa);
+  auto img = field_image(52);
+  for (int x = xa - 1; x < 208; ++x) {
+    const double yc = x <= xc ? 110 - 0.3 * (x - xc) : 110 + 0.4 * (x - xc);
+    const int y = static_cast<int>(std::lround(yc));
+    if (y + 1 >= 160) break;
+    for (int t = 0; t < 2; ++t) img->px[y + t][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  const auto short_lines = [&] {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k) {
+      const FieldLine& l = out->lines[k];
+      n += std::max(l.x0_q4, l.x1_q4) / 16.0 <= xc + 2 &&
+                   std::fabs(std::atan2(l.dir_y_q14, l.dir_x_q14)) > 0.2
+               ? 1
+               : 0;
+    }
+    return n;
+  };
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(short_lines(), 1);
+  LineParams off = p;
+  off.keep_short_corner = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kOk);
+  EXPECT_EQ(short_lines(), 0);
 }
 
 TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {

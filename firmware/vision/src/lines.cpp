@@ -22,6 +22,9 @@ constexpr std::int32_t kCrossDuplicateQ4 = 3 * 16;
 // 16 px covers the rise a chain may take from one scan line to the next (chain_edges' single-point
 // rule: 3 x the default 4 px spacing, plus the 3 px join tolerance).
 constexpr std::int32_t kFollowReachMarginPx = 16;
+// A chain's first step may rise at most this many scan spacings (LineParams::chain_start_slope):
+// 8 is 83 degrees, nearly along the scan line; the bound keeps the tolerance's product small.
+constexpr std::int32_t kMaxChainStartSlope = 8;
 
 // Distinct edge points a fitted line needs (fit_chains): two fix any line.
 constexpr int kMinDistinctLinePoints = 3;
@@ -1092,11 +1095,12 @@ void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int
           if (cross * cross > tol * tol * len2 || 2 * dot < len2 || 2 * dot > 3 * len2) continue;
         }
       } else {
-        // A single point fixes no direction: accept slopes up to 3 (rise per scan spacing).
+        // A single point fixes no direction: accept slopes up to chain_start_slope (rise per
+        // scan spacing).
         const std::int32_t dx = e.x_q4 - last.x_q4, dy = e.y_q4 - last.y_q4;
         const std::int32_t along = (dx * ux + dy * uy) / kOneQ14;
         err = along < 0 ? -along : along;
-        if (err > 3 * spacing_px * 16 * gap + p.join_tolerance_q4) continue;
+        if (err > p.chain_start_slope * spacing_px * 16 * gap + p.join_tolerance_q4) continue;
       }
       if (best < 0 || err < best_err) {
         best = k;
@@ -1132,9 +1136,35 @@ void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int
 
 // Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
 // behind a field line) and appends the lines that keep() accepts.
+// A chain with too few points for min_line_points but min_behind_line_points, whose every skipped
+// scan line stopped at a field line nearer than the chain (LineParams::hidden_gap_chains): those
+// scan lines could not see it, as for a line behind. stopped_at[s]: the edge at which scan line s
+// stopped accepting edges, or -1; ux, uy: the scan direction up (Q14). Q4 coordinates below 2^13:
+// the products below 2^28.
+bool gaps_hidden_by_nearer(const Chain& c, const LineResult& out, const std::int16_t* stopped_at,
+                           std::int32_t ux, std::int32_t uy, std::int32_t tol_q4) {
+  if (stopped_at == nullptr) return false;
+  bool any = false;
+  const auto up = [ux, uy](std::int32_t x, std::int32_t y) { return (x * ux + y * uy) / kOneQ14; };
+  for (int m = 0; m + 1 < c.count; ++m) {
+    const EdgePoint& a = out.edges[c.members[m]];
+    const EdgePoint& b = out.edges[c.members[m + 1]];
+    const std::int32_t g = b.scan - a.scan;
+    for (std::int32_t k = 1; k < g; ++k) {
+      const std::int16_t e = stopped_at[a.scan + k];
+      if (e < 0) return false;
+      const std::int32_t px = a.x_q4 + div_round32((b.x_q4 - a.x_q4) * k, g);
+      const std::int32_t py = a.y_q4 + div_round32((b.y_q4 - a.y_q4) * k, g);
+      if (up(px, py) - up(out.edges[e].x_q4, out.edges[e].y_q4) <= tol_q4) return false;
+      any = true;
+    }
+  }
+  return any;
+}
+
 template <typename Keep>
 void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, LineResult& out,
-                Keep keep) {
+                const std::int16_t* stopped_at, std::int32_t ux, std::int32_t uy, Keep keep) {
   // Fit each long enough chain. A chain that turns a corner (two lines meeting at a small angle
   // in the image, which the join tolerance lets through) fits badly: it is split at the member
   // farthest from the chord between its ends and each part is fitted again (split-and-fit).
@@ -1143,7 +1173,12 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
     bool behind = true;  // every member lies behind a field line
     for (int m = 0; m < c.count && behind; ++m)
       behind = out.edges[c.members[m]].origin == EdgeOrigin::kBehind;
-    const std::int32_t min_points = behind ? p.min_behind_line_points : p.min_line_points;
+    const std::int32_t min_points =
+        behind || (p.hidden_gap_chains && c.count >= p.min_behind_line_points &&
+                   c.count < p.min_line_points &&
+                   gaps_hidden_by_nearer(c, out, stopped_at, ux, uy, p.join_tolerance_q4))
+            ? p.min_behind_line_points
+            : p.min_line_points;
     if (c.count < min_points) continue;
     struct Range {
       std::int16_t first, last;  // member indices, inclusive
@@ -1220,8 +1255,15 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
         // The corner point is dropped: it may lie on either line (or between them, blurred),
         // and on the wrong one it stretches that line past the corner. The later part is pushed
         // first so that lines come out in scan order.
-        stack[depth++] = Range{static_cast<std::int16_t>(r.first + split + 1), r.last};
-        stack[depth++] = Range{r.first, static_cast<std::int16_t>(r.first + split - 1)};
+        // A part that would be too short without the corner point keeps it
+        // (LineParams::keep_short_corner): it must then fit within the limits with it.
+        const bool short_before = p.keep_short_corner && split < min_points && split + 1 >= min_points;
+        const bool short_after =
+            p.keep_short_corner && n - 1 - split < min_points && n - split >= min_points;
+        stack[depth++] =
+            Range{static_cast<std::int16_t>(r.first + split + (short_after ? 0 : 1)), r.last};
+        stack[depth++] =
+            Range{r.first, static_cast<std::int16_t>(r.first + split - (short_before ? 0 : 1))};
         continue;
       }
       if (!keep(fl)) continue;
@@ -1301,6 +1343,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.further_reach_px > kMaxIntersectionReachPx ||
       p.min_cross_line_points < 2 || p.min_cross_line_points > kMaxScanLines ||
       p.min_behind_line_points < 2 || p.min_behind_line_points > kMaxScanLines ||
+      p.chain_start_slope < 0 || p.chain_start_slope > kMaxChainStartSlope ||
       (p.cross_scan_spacing_px != 0 && (p.cross_scan_spacing_px < kMinScanSpacingPx ||
                                         p.cross_scan_spacing_px > kMaxScanSpacingPx)))
     return LineStatus::kBadParams;
@@ -1362,7 +1405,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   // Pixels from the end of its first run to the start of the field line it found behind it, on
   // the scan line before (LineParams::further_after_behind); -1: none found there.
   std::int32_t behind_before = -1;
+  // Per scan line, the field-line edge at which it stopped accepting edges (-1: it did not stop
+  // at one): see gaps_hidden_by_nearer.
+  std::int16_t stopped_at[kMaxScanLines];
   for (std::int32_t s = -half; s <= half && scan < kMaxScanLines; s += p.scan_spacing_px, ++scan) {
+    stopped_at[scan] = -1;
     // The scan line's point nearest the image centre (Q16, |.| < 2^25), moved along the scan
     // line to the centre of a pixel on its major axis (a move of at most half a pixel: the
     // product below stays under 2^29).
@@ -1447,8 +1494,12 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       std::int32_t cut_x_q4, cut_y_q4;
       Walk after;
       if (cut_line_at_start(img, rays, across, wk, p, &cut_x_q4, &cut_y_q4, &after)) {
+        const std::int32_t stored = out.edge_count;
         if (!push_edge(cut_x_q4, cut_y_q4, LineType::kFieldLine)) continue;
-        if (++accepted >= edges_here) continue;
+        if (++accepted >= edges_here) {
+          if (out.edge_count > stored) stopped_at[scan] = static_cast<std::int16_t>(stored);
+          continue;
+        }
         wk = after;
         further_from_here();
       }
@@ -1495,7 +1546,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       // The paper's rule (III-B, max_edges_per_scan 1): the first edge ends the scan line. With
       // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
       // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
-      if (type == LineType::kBorder || ++accepted >= edges_here) break;
+      if (type == LineType::kBorder) break;
+      if (++accepted >= edges_here) {
+        if (out.edge_count > stored) stopped_at[scan] = static_cast<std::int16_t>(stored);
+        break;
+      }
       further_from_here();
     }
   }
@@ -1504,7 +1559,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   // Chain edge points of neighbouring scan lines that continue a straight line, and fit them.
   Chains ch;
   chain_edges(out, 0, out.edge_count, ux, uy, p.scan_spacing_px, p, ch);
-  fit_chains(ch, cam, p, out, [](const FieldLine&) { return true; });
+  fit_chains(ch, cam, p, out, stopped_at, ux, uy, [](const FieldLine&) { return true; });
 
   // Cross scans (LineParams::cross_scan_spacing_px): along the horizon, offset along the scan
   // direction up, each clipped to the image as the scan lines up are; labels only.
@@ -1592,7 +1647,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     // Cross scans lie further apart than the scans up, and a steep line spans few rows.
     LineParams pc = p;
     pc.min_line_points = p.min_cross_line_points;
-    fit_chains(ch, cam, pc, out, [&](const FieldLine& fl) {
+    fit_chains(ch, cam, pc, out, nullptr, ux, uy, [&](const FieldLine& fl) {
       // Steeper than 45 degrees in the image: nearer the scan direction up than the horizon.
       // Q14 unit vectors: the products below 2^28.
       const std::int32_t along_up = (fl.dir_x_q14 * ux + fl.dir_y_q14 * uy) / kOneQ14;

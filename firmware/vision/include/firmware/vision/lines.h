@@ -129,6 +129,11 @@ struct LineParams {
   // is partly hidden by the nearer one, so it yields about half the points. 3 gained 0..+9.8 points
   // on lab seeds 1-12 with no false positive (docs/evaluation.md, "Lines, session 4").
   std::int32_t min_behind_line_points = 3;
+  // A chain of fewer than min_line_points (but min_behind_line_points) is fitted as well when every
+  // scan line it skips stopped at a field line nearer than it (by join_tolerance_q4 along the
+  // scan): those could not see it, as for a line behind; a chain of neighbouring scan lines
+  // shows no such evidence and still needs min_line_points.
+  bool hidden_gap_chains = true;
   // Cross scans: lines along the horizon, cross_scan_spacing_px apart (0: none), walked over the
   // floor below the horizon, labels only. A line steeper than 45 degrees in the image (a line
   // receding from the robot) runs nearly along the scan lines up: few of them cross it, each at a
@@ -165,6 +170,12 @@ struct LineParams {
   std::int32_t min_line_contrast_pct = 40;
   std::int32_t min_border_white_px = 4;
   std::int32_t join_tolerance_q4 = 3 * 16;
+  // A chain of one point fixes no direction: the next joins it when it rises at most this many
+  // pixels per scan spacing along the scan (plus the join tolerance). 1 (45 degrees; was 3):
+  // steeper lines are the cross scans' (cross_scan_spacing_px), and a steep first step mostly
+  // joins the points of two lines (a far line's and, on the next scan line, a nearer one's),
+  // which then both stay unfitted.
+  std::int32_t chain_start_slope = 1;
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
   std::int32_t min_line_points = 4;
   std::int32_t max_residual_q4 = 16;                  // 1 px RMS
@@ -188,6 +199,9 @@ struct LineParams {
   // Lab seeds 1-12: standing +6 pieces, walking -1, no false positive (docs/evaluation.md,
   // "Lines, session 5").
   bool drop_gap_ends = true;
+  // The corner point of a split is left out of both parts (it may lie on either line), except
+  // from a part that is then too short to be fitted: that one keeps it.
+  bool keep_short_corner = true;
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   // Both lines of an intersection hold at least this many edge points.
   std::int32_t min_intersection_points = 6;
