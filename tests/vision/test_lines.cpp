@@ -1109,6 +1109,67 @@ TEST(Lines, ACornerPointStaysWithAPartTooShortWithoutIt) {
   EXPECT_EQ(short_lines(), 0);
 }
 
+TEST(Lines, ANearLineAlongTheBottomEdgeIsMeasuredAlongTheScan) {
+  // Looking down 34 degrees: a 25 mm line across the view on the floor, its centre on row 156
+  // (some 1.4 mm a pixel there: 18 px wide), its lower half partly out of view. Every scan line
+  // over it starts on its paint, and the chord along the horizon runs along the line to the
+  // image's edge, no carpet: no point. Along the scan line the run is part of the line's width,
+  // and its centre lies half a line width before its far edge.
+  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  std::int32_t gx156 = 0, gx159 = 0, gy = 0;
+  ASSERT_TRUE(pixel_to_ground(cam, 104 * 16 + 8, 156 * 16 + 8, 6000, &gx156, &gy));
+  ASSERT_TRUE(pixel_to_ground(cam, 104 * 16 + 8, 159 * 16 + 8, 6000, &gx159, &gy));
+  const auto across = [&](double x_mm) {
+    auto img = blank_image();
+    std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
+    paint_floor_segment(img.get(), cam, x_mm, -400, x_mm, 400, 12.5);
+    return img;
+  };
+  auto out = std::make_unique<LineResult>();
+  const auto bottom_lines = [&](double* mean_y) {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k) {
+      const FieldLine& l = out->lines[k];
+      if (l.type != LineType::kFieldLine || l.mean_y_q4 / 16.0 < 140) continue;
+      ++n;
+      *mean_y = l.mean_y_q4 / 16.0;
+      EXPECT_LT(std::fabs(l.dir_y_q14 / 16384.0), 0.05);  // along the bottom edge
+    }
+    return n;
+  };
+  auto img = across(gx156);
+  LineParams p;
+  double y = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  ASSERT_EQ(bottom_lines(&y), 1);
+  EXPECT_NEAR(y, 156.5, 1.5);
+  LineParams off = p;
+  off.cut_along_scan = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kOk);
+  EXPECT_EQ(bottom_lines(&y), 0);
+  // Its centre a few pixels below the image (its far half in view): within two pixels of the
+  // image's edge or beyond it, it is not measured.
+  auto half_out = across(gx159 - 5);
+  ASSERT_EQ(detect_lines(*half_out, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(bottom_lines(&y), 0);
+  // A speck of carpet beyond the run is not carpet: paint along the bottom with one carpet row
+  // above it and unknown beyond (a wall's base seen below the backdrop) is no line; with carpet
+  // beyond it is one.
+  auto speck = blank_image();
+  std::memset(speck->px, label_index(Label::kUnknown), sizeof speck->px);
+  for (int x = 0; x < 208; ++x) {
+    speck->px[147][x] = label_index(Label::kGreen);
+    for (int yy = 148; yy < 160; ++yy) speck->px[yy][x] = label_index(Label::kWhite);
+  }
+  ASSERT_EQ(detect_lines(*speck, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(bottom_lines(&y), 0);
+  for (int x = 0; x < 208; ++x)
+    for (int yy = 100; yy < 147; ++yy) speck->px[yy][x] = label_index(Label::kGreen);
+  ASSERT_EQ(detect_lines(*speck, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(bottom_lines(&y), 1);
+}
+
 TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
   // A painted line straight ahead of the robot runs along the scan lines up in the image: one
   // or two of them run inside it, so they give one edge point or none. The cross scans (along

@@ -479,6 +479,66 @@ __attribute__((noinline, cold)) void walk_general(const CarpetTest& ct, std::int
   r.at = wk;
 }
 
+// The chord along the horizon found no carpet at one end: the cut line runs along the horizon,
+// and the scan line crosses it nearly square (a near line along the image's bottom edge, a wide
+// one across a corner). Its run from the image's edge to the carpet beyond is then part of the
+// line's width (LineParams::cut_along_scan): at most line_width_factor line widths on the floor
+// (plus a pixel's footprint at each end), and the line's centre lies half a line width nearer
+// than its far edge, the boundary to the carpet. Along the scan line that is line_width_mm / 2
+// over the footprint of the far edge's pixel, in pixel steps (at most max_line_width_px); a
+// centre beyond the image's edge or within a pixel of it is not taken. Floor points of 2^15 dmm or more apart: refused, so the
+// squares stay below 2^31.
+bool cut_line_along_scan(const LabelImage& img, const RayPlane& rp, const Walk& start,
+                         const ScanRun& r, const LineParams& p, std::int32_t* ex_q4,
+                         std::int32_t* ey_q4) {
+  const std::int32_t w = img.width, h = img.height;
+  const std::int32_t x0 = start.fx >> 16, y0 = start.fy >> 16;
+  const std::int32_t gx = r.at.fx >> 16, gy = r.at.fy >> 16;  // the first pixel beyond the run
+  // Carpet beyond, not a speck of green: min_green_px carpet pixels (the scan's own rule before
+  // a run). A run that reached the image's far edge has none.
+  {
+    Walk g = r.at;
+    for (std::int32_t k = 0; k < p.min_green_px; ++k) {
+      if (g.left <= 0 || img.px[g.fy >> 16][g.fx >> 16] != kGreen) return false;
+      g.fx += g.step_x;
+      g.fy += g.step_y;
+      --g.left;
+    }
+  }
+  std::int64_t ax, ay, bx, by, fx0, fy0;
+  if (!floor_point(rp, x0, y0, &ax, &ay) || !floor_point(rp, r.last_x, r.last_y, &bx, &by) ||
+      !floor_point(rp, gx, gy, &fx0, &fy0))
+    return false;
+  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 15;
+  const std::int64_t ux = bx - ax, uy = by - ay, px = fx0 - bx, py = fy0 - by;
+  for (const std::int64_t v : {ux, uy, px, py})
+    if (v >= kLimDmm || v <= -kLimDmm) return false;
+  const std::int64_t foot_dmm = fx::isqrt32(static_cast<std::uint32_t>(px * px + py * py));
+  if (foot_dmm <= 0) return false;
+  std::int64_t allowed_dmm =
+      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * foot_dmm;
+  if (allowed_dmm > 2 * kLimDmm) allowed_dmm = 2 * kLimDmm;
+  if (ux * ux + uy * uy > allowed_dmm * allowed_dmm) return false;
+  // Half a line width in pixel steps, Q8 (line_width_mm <= kMaxLineWidthMm: below 2^25).
+  std::int64_t half_q8 = static_cast<std::int64_t>(p.line_width_mm) * 5 * 256 / foot_dmm;
+  if (half_q8 > static_cast<std::int64_t>(p.max_line_width_px) * 256)
+    half_q8 = static_cast<std::int64_t>(p.max_line_width_px) * 256;
+  // The far edge between the last paint pixel and the carpet beyond it, moved back along the scan
+  // (steps below 2^17 in Q16, half_q8 below 2^15: products below 2^32, in 64 bits).
+  const std::int64_t ex16 = static_cast<std::int64_t>(r.last_x + gx) * 32768 + 32768 -
+                            half_q8 * start.step_x / 256;
+  const std::int64_t ey16 = static_cast<std::int64_t>(r.last_y + gy) * 32768 + 32768 -
+                            half_q8 * start.step_y / 256;
+  // A centre beyond the image's edge, or within a pixel of it (the half width's estimate is a
+  // pixel off at the image's edge): the line is half out of view or more, not measured.
+  if (ex16 < 2 * 65536 || ey16 < 2 * 65536 || ex16 >= static_cast<std::int64_t>(w - 2) * 65536 ||
+      ey16 >= static_cast<std::int64_t>(h - 2) * 65536)
+    return false;
+  *ex_q4 = static_cast<std::int32_t>(ex16 / 4096);
+  *ey_q4 = static_cast<std::int32_t>(ey16 / 4096);
+  return true;
+}
+
 bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& ac,
                        const Walk& start, const LineParams& p, std::int32_t* ex_q4,
                        std::int32_t* ey_q4, Walk* after) {
@@ -500,8 +560,11 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   const std::int32_t mx = (x0 + r.last_x) * 32768 + 32768, my = (y0 + r.last_y) * 32768 + 32768;
   std::int32_t cx, cy, dx, dy;
   if (!chord_across(img, nullptr, 0, 0, p, ac, mx, my, p.max_line_width_px, &cx, &cy, &dx,
-                    &dy))
-    return false;
+                    &dy)) {
+    if (!p.cut_along_scan || !cut_line_along_scan(img, rp, start, r, p, ex_q4, ey_q4)) return false;
+    *after = r.at;
+    return true;
+  }
   // The chord's ends and, for the footprint, the green pixel beyond its far end.
   const std::int32_t fx = ((dx * 65536 + 32768) + ac.step_x) >> 16;
   const std::int32_t fy = ((dy * 65536 + 32768) + ac.step_y) >> 16;

@@ -202,6 +202,11 @@ struct LineParams {
   // The corner point of a split is left out of both parts (it may lie on either line), except
   // from a part that is then too short to be fitted: that one keeps it.
   bool keep_short_corner = true;
+  // A line cut where a scan line starts whose chord along the horizon finds no carpet at an end
+  // runs along the horizon (a near line along the image's bottom edge): its run along the scan
+  // line is then measured as part of its width, and its centre put half a line width on the floor
+  // before its far edge.
+  bool cut_along_scan = true;
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   // Both lines of an intersection hold at least this many edge points.
   std::int32_t min_intersection_points = 6;
