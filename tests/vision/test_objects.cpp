@@ -308,6 +308,23 @@ TEST(Objects, AGoalBehindARobotIsAssembledFromItsPieces) {
   EXPECT_EQ(g->probability_q15, 32768);
   EXPECT_GT(g->distance_mm, 1000);
   EXPECT_NE(find(l, ObjectType::kRobotRed), nullptr);
+  // Far away behind a nearer robot, only slivers on either side of it: 3 x 10 and 4 x 8 px,
+  // each under min_goal_pixels (40), which the pieces together pass (seed 10 of the lab
+  // scenario, frame 67).
+  Scene far;
+  far.box(40, hz - 4, 42, hz + 5, Label::kBlue);
+  far.box(58, hz - 3, 61, hz + 4, Label::kBlue);
+  far.box(43, hz - 8, 57, hz + 20, Label::kRed);
+  const ObjectList fl = far.recognise();
+  const VisionObject* fg = find(fl, ObjectType::kGoalBlue);
+  ASSERT_NE(fg, nullptr);
+  EXPECT_EQ(fg->x_min, 40);
+  EXPECT_EQ(fg->x_max, 61);
+  // One sliver alone is too small.
+  Scene one;
+  one.box(40, hz - 4, 42, hz + 5, Label::kBlue);
+  one.box(43, hz - 8, 57, hz + 20, Label::kRed);
+  EXPECT_EQ(find(one.recognise(), ObjectType::kGoalBlue), nullptr);
   // Without the robot the gap is empty floor: two separate pieces, the larger reported alone.
   Scene gap;
   gap.box(40, hz - 6, 99, hz + 17, Label::kBlue);

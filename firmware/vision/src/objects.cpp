@@ -607,7 +607,9 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
     for (int k = 0; k < c.n; ++k) {
       const std::uint16_t ri = c.idx[k];
       const Region& seed = rl.regions[ri];
-      if (c.beacon_band[k] || seed.pixels < p.min_goal_pixels) continue;
+      // min_goal_pixels counts the goal's pieces together (below): a goal behind a robot may
+      // show only small pieces on either side of it.
+      if (c.beacon_band[k]) continue;
       Box b = box_of(seed);
       std::uint32_t pixels = seed.pixels;
       std::uint64_t sum_cx = static_cast<std::uint64_t>(seed.centroid_x_q4) * seed.pixels;
@@ -633,6 +635,7 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
         pixels += q.pixels;
         sum_cx += static_cast<std::uint64_t>(q.centroid_x_q4) * q.pixels;
       }
+      if (pixels < p.min_goal_pixels) continue;
       // Occluders: their share of the box counts as goal, and the edges they reach are open.
       Open open = cut_by_border(b, width, height);
       std::uint32_t hidden = 0;
