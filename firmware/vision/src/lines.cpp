@@ -19,8 +19,9 @@ constexpr std::int32_t kCrossDuplicateQ4 = 3 * 16;
 
 // A scan line that looks past its first field line because the one before found a line behind
 // it (LineParams::further_after_behind) searches as far as that line lay there plus this margin:
-// 16 px covers the rise a chain may take from one scan line to the next (chain_edges' single-point
-// rule: 3 x the default 4 px spacing, plus the 3 px join tolerance).
+// 16 px covers the rise a chain may take from one scan line to the next (3 x the default 4 px
+// spacing, plus the 3 px join tolerance: chain_edges' single-point rule when it was measured, now
+// chain_start_slope 1; kept, as measured).
 constexpr std::int32_t kFollowReachMarginPx = 16;
 // A chain's first step may rise at most this many scan spacings (LineParams::chain_start_slope):
 // 8 is 83 degrees, nearly along the scan line; the bound keeps the tolerance's product small.
@@ -486,8 +487,8 @@ __attribute__((noinline, cold)) void walk_general(const CarpetTest& ct, std::int
 // (plus a pixel's footprint at each end), and the line's centre lies half a line width nearer
 // than its far edge, the boundary to the carpet. Along the scan line that is line_width_mm / 2
 // over the footprint of the far edge's pixel, in pixel steps (at most max_line_width_px); a
-// centre beyond the image's edge or within a pixel of it is not taken. Floor points of 2^15 dmm or more apart: refused, so the
-// squares stay below 2^31.
+// centre beyond the image's edge or within 2 px of it is not taken. Floor points 2^15 dmm or more
+// apart are refused, so the squares stay below 2^31.
 bool cut_line_along_scan(const LabelImage& img, const RayPlane& rp, const Walk& start,
                          const ScanRun& r, const LineParams& p, std::int32_t* ex_q4,
                          std::int32_t* ey_q4) {
@@ -529,9 +530,10 @@ bool cut_line_along_scan(const LabelImage& img, const RayPlane& rp, const Walk& 
                             half_q8 * start.step_x / 256;
   const std::int64_t ey16 = static_cast<std::int64_t>(r.last_y + gy) * 32768 + 32768 -
                             half_q8 * start.step_y / 256;
-  // A centre beyond the image's edge, or within a pixel of it (the half width's estimate is a
-  // pixel off at the image's edge): the line is half out of view or more, not measured.
-  if (ex16 < 2 * 65536 || ey16 < 2 * 65536 || ex16 >= static_cast<std::int64_t>(w - 2) * 65536 ||
+  // A centre beyond the image's edge, or within 2 px of it (the half width's estimate is a pixel
+  // or two off there): the line is half out of view or more, not measured.
+  if (ex16 < 2 * 65536 || ey16 < 2 * 65536 ||
+      ex16 >= static_cast<std::int64_t>(w - 2) * 65536 ||
       ey16 >= static_cast<std::int64_t>(h - 2) * 65536)
     return false;
   *ex_q4 = static_cast<std::int32_t>(ex16 / 4096);
@@ -1197,8 +1199,6 @@ void chain_edges(LineResult& out, std::int32_t begin, std::int32_t end, std::int
   }
 }
 
-// Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
-// behind a field line) and appends the lines that keep() accepts.
 // A chain with too few points for min_line_points but min_behind_line_points, whose every skipped
 // scan line stopped at a field line nearer than the chain (LineParams::hidden_gap_chains): those
 // scan lines could not see it, as for a line behind. stopped_at[s]: the edge at which scan line s
@@ -1225,6 +1225,9 @@ bool gaps_hidden_by_nearer(const Chain& c, const LineResult& out, const std::int
   return any;
 }
 
+// Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
+// behind a field line, or when gaps_hidden_by_nearer) and appends the lines that keep() accepts.
+// stopped_at: nullptr for the cross scans (no such evidence there).
 template <typename Keep>
 void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, LineResult& out,
                 const std::int16_t* stopped_at, std::int32_t ux, std::int32_t uy, Keep keep) {
@@ -1320,7 +1323,8 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
         // first so that lines come out in scan order.
         // A part that would be too short without the corner point keeps it
         // (LineParams::keep_short_corner): it must then fit within the limits with it.
-        const bool short_before = p.keep_short_corner && split < min_points && split + 1 >= min_points;
+        const bool short_before =
+            p.keep_short_corner && split < min_points && split + 1 >= min_points;
         const bool short_after =
             p.keep_short_corner && n - 1 - split < min_points && n - split >= min_points;
         stack[depth++] =
