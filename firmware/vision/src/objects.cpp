@@ -380,10 +380,11 @@ bool too_little_of_a_goal_in_view(const CameraFrame& cam, const Box& b, std::int
     return false;
   // Q8 share: the box's area (below 2^16) times 2^16 against the share times both extents.
   const std::int64_t area = static_cast<std::int64_t>(b.w()) * b.h();
-  const std::int64_t w_q4 = least_extent_q4(cam.model.fx_q4, narrowest_goal_view_mm(p, far_mm), depth_mm);
+  const std::int64_t w_q4 =
+      least_extent_q4(cam.model.fx_q4, narrowest_goal_view_mm(p, far_mm), depth_mm);
   const std::int64_t h_q4 = least_extent_q4(cam.model.fy_q4, p.goal_height_mm, depth_mm);
-  return area * 256 * 256 < static_cast<std::int64_t>(std::min<std::uint16_t>(p.goal_min_seen_q8, 256)) *
-                                w_q4 * h_q4;
+  const std::int64_t share_q8 = std::min<std::uint16_t>(p.goal_min_seen_q8, 256);
+  return area * 256 * 256 < share_q8 * w_q4 * h_q4;
 }
 
 // A ball is one colour: the square inscribed in its disc (its box's middle, rounded inwards to at
