@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "firmware/vision/vision_math.h"
+#include "fixed_point/elementary.h"
 #include "test_support/golden.h"
 
 namespace aibo::vision {
@@ -56,6 +57,20 @@ TEST(VisionMath, IsqrtIsExact) {
     }
   }
   EXPECT_EQ(isqrt64(0xffffffffffffffffull), 0xffffffffu);
+  // Against fixed_point's 32-step root: squares and their neighbours at every bit length, and
+  // values spread over the whole range (a 64-bit LCG).
+  for (int b = 0; b < 32; ++b)
+    for (std::uint64_t r : {std::uint64_t{1} << b, (std::uint64_t{1} << b) + 1,
+                            (std::uint64_t{2} << b) - 1}) {
+      for (std::uint64_t v : {r * r - 1, r * r, r * r + 1, r * r + 2 * r, r * r + 2 * r + 1})
+        EXPECT_EQ(isqrt64(v), fx::isqrt64(v)) << v;
+    }
+  std::uint64_t x = 0x9e3779b97f4a7c15ull;
+  for (int i = 0; i < 200000; ++i) {
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    const std::uint64_t v = x >> (i % 64);
+    ASSERT_EQ(isqrt64(v), fx::isqrt64(v)) << v;
+  }
 }
 
 TEST(VisionMath, DivRoundFitIsDivRound) {

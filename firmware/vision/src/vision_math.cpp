@@ -49,6 +49,21 @@ std::int32_t atan2_urad(std::int64_t y, std::int64_t x) {
   return static_cast<std::int32_t>(div_round(s * kTwoPiMicroRad, std::int64_t{1} << 32));
 }
 
-std::uint32_t isqrt64(std::uint64_t v) { return fx::isqrt64(v); }
+// Exact floor, faster than fixed_point's 32 steps of 64-bit arithmetic on the 32-bit CPU: below
+// 2^32 the 32-bit root; above, r0 = isqrt32(v / 4^k) with k the least shift that brings v below
+// 2^32, then the low k bits one by one. floor(sqrt(v)) lies in [r0 2^k, (r0 + 1) 2^k): r0^2 4^k <=
+// floor(v / 4^k) 4^k <= v, and (r0 + 1)^2 > v / 4^k. Candidates stay below (r0 + 1) 2^k <= 2^32
+// (r0 < 2^16), so their squares fit 64 bits.
+std::uint32_t isqrt64(std::uint64_t v) {
+  if (v <= 0xffffffffu) return fx::isqrt32(static_cast<std::uint32_t>(v));
+  int k = 1;
+  while ((v >> (2 * k)) > 0xffffffffu) ++k;
+  std::uint32_t r = fx::isqrt32(static_cast<std::uint32_t>(v >> (2 * k))) << k;
+  for (std::uint32_t bit = std::uint32_t{1} << (k - 1); bit != 0; bit >>= 1) {
+    const std::uint64_t t = static_cast<std::uint64_t>(r) + bit;
+    if (t * t <= v) r += bit;
+  }
+  return r;
+}
 
 }  // namespace aibo::vision
