@@ -480,6 +480,29 @@ __attribute__((noinline, cold)) void walk_general(const CarpetTest& ct, std::int
   r.at = wk;
 }
 
+// A cut line's measured stretch from pixel (x0, y0) to (x1, y1), with (gx, gy) the carpet pixel
+// beyond (x1, y1): on the floor at most line_width_factor line widths plus a pixel's footprint
+// (x1, y1) -> (gx, gy) at each end. *foot_dmm: that footprint. A stretch or footprint of 2^15 dmm
+// (3.3 m) or more on the floor is no painted line seen clearly: refused, so that the squares stay
+// under 2^31.
+bool cut_has_line_width(const RayPlane& rp, std::int32_t x0, std::int32_t y0, std::int32_t x1,
+                        std::int32_t y1, std::int32_t gx, std::int32_t gy, const LineParams& p,
+                        std::int64_t* foot_dmm) {
+  std::int64_t ax, ay, bx, by, cx, cy;
+  if (!floor_point(rp, x0, y0, &ax, &ay) || !floor_point(rp, x1, y1, &bx, &by) ||
+      !floor_point(rp, gx, gy, &cx, &cy))
+    return false;
+  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 15;
+  const std::int64_t ux = bx - ax, uy = by - ay, px = cx - bx, py = cy - by;
+  for (const std::int64_t v : {ux, uy, px, py})
+    if (v >= kLimDmm || v <= -kLimDmm) return false;
+  *foot_dmm = fx::isqrt32(static_cast<std::uint32_t>(px * px + py * py));
+  std::int64_t allowed_dmm =
+      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * *foot_dmm;
+  if (allowed_dmm > 2 * kLimDmm) allowed_dmm = 2 * kLimDmm;
+  return ux * ux + uy * uy <= allowed_dmm * allowed_dmm;
+}
+
 // The chord along the horizon found no carpet at one end: the cut line runs along the horizon,
 // and the scan line crosses it nearly square (a near line along the image's bottom edge, a wide
 // one across a corner). Its run from the image's edge to the carpet beyond is then part of the
@@ -487,8 +510,7 @@ __attribute__((noinline, cold)) void walk_general(const CarpetTest& ct, std::int
 // (plus a pixel's footprint at each end), and the line's centre lies half a line width nearer
 // than its far edge, the boundary to the carpet. Along the scan line that is line_width_mm / 2
 // over the footprint of the far edge's pixel, in pixel steps (at most max_line_width_px); a
-// centre beyond the image's edge or within 2 px of it is not taken. Floor points 2^15 dmm or more
-// apart are refused, so the squares stay below 2^31.
+// centre beyond the image's edge or within 2 px of it is not taken.
 bool cut_line_along_scan(const LabelImage& img, const RayPlane& rp, const Walk& start,
                          const ScanRun& r, const LineParams& p, std::int32_t* ex_q4,
                          std::int32_t* ey_q4) {
@@ -506,20 +528,9 @@ bool cut_line_along_scan(const LabelImage& img, const RayPlane& rp, const Walk& 
       --g.left;
     }
   }
-  std::int64_t ax, ay, bx, by, fx0, fy0;
-  if (!floor_point(rp, x0, y0, &ax, &ay) || !floor_point(rp, r.last_x, r.last_y, &bx, &by) ||
-      !floor_point(rp, gx, gy, &fx0, &fy0))
+  std::int64_t foot_dmm = 0;
+  if (!cut_has_line_width(rp, x0, y0, r.last_x, r.last_y, gx, gy, p, &foot_dmm) || foot_dmm <= 0)
     return false;
-  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 15;
-  const std::int64_t ux = bx - ax, uy = by - ay, px = fx0 - bx, py = fy0 - by;
-  for (const std::int64_t v : {ux, uy, px, py})
-    if (v >= kLimDmm || v <= -kLimDmm) return false;
-  const std::int64_t foot_dmm = fx::isqrt32(static_cast<std::uint32_t>(px * px + py * py));
-  if (foot_dmm <= 0) return false;
-  std::int64_t allowed_dmm =
-      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * foot_dmm;
-  if (allowed_dmm > 2 * kLimDmm) allowed_dmm = 2 * kLimDmm;
-  if (ux * ux + uy * uy > allowed_dmm * allowed_dmm) return false;
   // Half a line width in pixel steps, Q8 (line_width_mm <= kMaxLineWidthMm: below 2^25).
   std::int64_t half_q8 = static_cast<std::int64_t>(p.line_width_mm) * 5 * 256 / foot_dmm;
   if (half_q8 > static_cast<std::int64_t>(p.max_line_width_px) * 256)
@@ -571,21 +582,8 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   const std::int32_t fx = ((dx * 65536 + 32768) + ac.step_x) >> 16;
   const std::int32_t fy = ((dy * 65536 + 32768) + ac.step_y) >> 16;
   if (fx < 0 || fy < 0 || fx >= img.width || fy >= img.height) return false;
-  std::int64_t ax, ay, bx, by, gx, gy;
-  if (!floor_point(rp, cx, cy, &ax, &ay) || !floor_point(rp, dx, dy, &bx, &by) ||
-      !floor_point(rp, fx, fy, &gx, &gy))
-    return false;
-  // A chord or footprint of 2^15 dmm (3.3 m) or more on the floor is no painted line seen
-  // clearly: refused, so that the squares below stay under 2^31.
-  constexpr std::int64_t kLimDmm = static_cast<std::int64_t>(1) << 15;
-  const std::int64_t ux = bx - ax, uy = by - ay, px = gx - bx, py = gy - by;
-  for (const std::int64_t v : {ux, uy, px, py})
-    if (v >= kLimDmm || v <= -kLimDmm) return false;
-  const std::int64_t foot_dmm = fx::isqrt32(static_cast<std::uint32_t>(px * px + py * py));
-  std::int64_t allowed_dmm =
-      10 * static_cast<std::int64_t>(p.line_width_factor) * p.line_width_mm + 2 * foot_dmm;
-  if (allowed_dmm > 2 * kLimDmm) allowed_dmm = 2 * kLimDmm;
-  if (ux * ux + uy * uy > allowed_dmm * allowed_dmm) return false;
+  std::int64_t foot_dmm = 0;
+  if (!cut_has_line_width(rp, cx, cy, dx, dy, fx, fy, p, &foot_dmm)) return false;
   *ex_q4 = (cx + dx) * 8 + 8;
   *ey_q4 = (cy + dy) * 8 + 8;
   *after = r.at;
