@@ -229,6 +229,7 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_SPACING")) p.lines.scan_spacing_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_BEHIND_POINTS")) p.lines.min_behind_line_points = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_AFTER_BEHIND")) p.lines.further_after_behind = std::atoi(e) != 0;
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES_AFTER_BEHIND")) p.lines.max_edges_after_behind = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_END_BEND_Q4")) p.lines.end_bend_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_GAP_ENDS")) p.lines.drop_gap_ends = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_SHORT_CORNER")) p.lines.keep_short_corner = std::atoi(e) != 0;

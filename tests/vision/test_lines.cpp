@@ -452,12 +452,24 @@ TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
   EXPECT_NEAR(out->lines[1].mean_y_q4 / 16.0, 81, 1.0);
   EXPECT_NEAR(out->lines[1].points, (out->lines[0].points + 1) / 2, 1);
   // The default: a scan line after one that found the line behind goes on too, so from the
-  // first scan line that looks, every one sees it (the first scan line may be an odd one).
+  // first scan line that looks, every one sees it (the first scan line may be an odd one). Those
+  // following scan lines take up to max_edges_after_behind (3) edges: they also reach the
+  // border, and only they (every second scan line).
   ASSERT_EQ(detect_lines(*img, cam, hz, LineParams{}, *out), LineStatus::kOk);
   ASSERT_EQ(count(LineType::kFieldLine), 2);
-  EXPECT_EQ(count(LineType::kBorder), 0);
+  EXPECT_EQ(count(LineType::kBorder), 1);
   EXPECT_NEAR(out->lines[1].mean_y_q4 / 16.0, 81, 1.0);
   EXPECT_GE(out->lines[1].points, out->lines[0].points - 1);
+  for (int i = 0; i < out->edge_count; ++i) {
+    if (out->edges[i].type == LineType::kBorder) {
+      EXPECT_EQ(out->edges[i].scan % 2, 1) << i;
+    }
+  }
+  LineParams two_after;
+  two_after.max_edges_after_behind = 2;
+  ASSERT_EQ(detect_lines(*img, cam, hz, two_after, *out), LineStatus::kOk);
+  EXPECT_EQ(count(LineType::kFieldLine), 2);
+  EXPECT_EQ(count(LineType::kBorder), 0);
   // A wall face (no carpet beyond) in front of the second line: the border ends every scan.
   for (int y = 95; y < 110; ++y)
     for (int x = 0; x < 208; ++x) img->px[y][x] = label_index(Label::kWhite);
@@ -470,6 +482,12 @@ TEST(Lines, MoreEdgesPerScanSeeTheLineBehindAndStopAtTheBorder) {
   for (std::int32_t bad_edges : {0, kMaxEdgesPerScan + 1}) {
     p.max_edges_per_scan = bad_edges;
     EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kBadParams) << bad_edges;
+  }
+  for (std::int32_t bad_after : {0, kMaxEdgesPerScan + 1}) {
+    LineParams bad_after_behind;
+    bad_after_behind.max_edges_after_behind = bad_after;
+    EXPECT_EQ(detect_lines(*img, cam, hz, bad_after_behind, *out), LineStatus::kBadParams)
+        << bad_after;
   }
   LineParams bad_every;
   bad_every.further_scan_every = 0;
@@ -500,9 +518,11 @@ TEST(Lines, EdgePointOverflowIsFlaggedAndDropsTheExtra) {
   EXPECT_EQ(out->edge_count, kMaxEdgePoints);
   EXPECT_GE(out->line_count, 4);
   for (int k = 0; k < out->line_count; ++k) EXPECT_EQ(out->lines[k].type, LineType::kFieldLine);
-  // Two edges a scan line fit at the default spacing.
+  // Two edges a scan line (those that follow one which found a line behind too) fit at the
+  // default spacing.
   p.scan_spacing_px = LineParams{}.scan_spacing_px;
   p.max_edges_per_scan = 2;
+  p.max_edges_after_behind = 2;
   ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
   EXPECT_FALSE(out->edges_truncated);
   EXPECT_LE(out->edge_count, kMaxEdgePoints);
@@ -792,10 +812,15 @@ TEST(Lines, AShortLineBehindTheNearestNeedsFewerPoints) {
       n += std::fabs(out->lines[k].mean_y_q4 / 16.0 - 81) < 1.5 ? 1 : 0;
     return n;
   };
+  // Field-line edges behind (the scan lines that follow one which found the piece take a third
+  // edge, max_edges_after_behind, and some reach the border).
   const auto behind_edges = [&] {
     int n = 0;
     for (int i = 0; i < out->edge_count; ++i)
-      n += out->edges[i].origin == EdgeOrigin::kBehind ? 1 : 0;
+      n += out->edges[i].origin == EdgeOrigin::kBehind &&
+                   out->edges[i].type == LineType::kFieldLine
+               ? 1
+               : 0;
     return n;
   };
   LineParams p;
@@ -843,7 +868,10 @@ TEST(Lines, AScanLineLooksBehindAfterOneThatFoundALineThere) {
   for (int i = 0; i < out->edge_count; ++i) {
     const EdgePoint& e = out->edges[i];
     if (e.y_q4 > 110 * 16) x_of[static_cast<std::size_t>(e.scan)] = e.x_q4 / 16;
-    if (e.origin == EdgeOrigin::kBehind) behind_row[static_cast<std::size_t>(e.scan)] = e.y_q4 / 16;
+    // The first edge behind (a scan line after one that found a line behind takes a third edge,
+    // the wall's base above B on the far right).
+    if (e.origin == EdgeOrigin::kBehind && behind_row[static_cast<std::size_t>(e.scan)] < 0)
+      behind_row[static_cast<std::size_t>(e.scan)] = e.y_q4 / 16;
   }
   int first_odd_over_b = -1, odd_over_a = 0, odd_over_b = 0;
   for (int k = 1; k < out->scan_lines; ++k) {
@@ -946,6 +974,48 @@ TEST(Lines, ALineWhoseEndBendsOntoAnotherIsCutAtTheBend) {
   EXPECT_EQ(s->points, off_points);
   p.end_bend_q4 = -1;
   EXPECT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kBadParams);
+}
+
+TEST(Lines, WhenBothEndsBendTheOneThatBendsMoreIsCut) {
+  // A line falling a pixel and a half over nine scan lines that turns onto another rising two
+  // pixels over the next four: a shallow V, within the offset limits, so no corner split. Fitted
+  // through both arms, the line leaves both ends on the same side, and each passes the end bend's
+  // test (the first two points 0.7 and 0.2 px off, the last two 1.1 and 0.6 px); the end beyond
+  // the turn bends more, and it is the one cut: the line keeps its start and ends at the turn.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  // The run's middle at the scan lines x = 23, 27, ... (4 px apart), in half rows: three rows
+  // round a whole row, four round a half.
+  const int mid2[] = {240, 239, 239, 239, 239, 238, 237, 237, 237, 238, 239, 240, 241};
+  for (int i = 0; i < 13; ++i) {
+    const int y0 = mid2[i] % 2 ? (mid2[i] - 3) / 2 : mid2[i] / 2 - 1;
+    const int y1 = mid2[i] % 2 ? y0 + 3 : y0 + 2;
+    for (int x = 22 + 4 * i; x < 26 + 4 * i; ++x)
+      for (int y = y0; y <= y1; ++y) img->px[y][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  const auto the_line = [&]() -> const FieldLine* {
+    for (int k = 0; k < out->line_count; ++k)
+      if (out->lines[k].mean_y_q4 > 100 * 16) return &out->lines[k];
+    return nullptr;
+  };
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  const FieldLine* l = the_line();
+  ASSERT_NE(l, nullptr);
+  // Cut at the start instead (end 0 tested first, until session 7), the line lost its first arm
+  // two points at a time and ran on along the second: (47.6, 118.6)-(71.5, 120.8), 7 points.
+  EXPECT_EQ(l->points, 9);
+  EXPECT_NEAR(std::min(l->x0_q4, l->x1_q4) / 16.0, 23.5, 0.5);
+  EXPECT_NEAR(std::max(l->x0_q4, l->x1_q4) / 16.0, 55.5, 0.5);
+  // With the end bend off, the line is fitted through both arms.
+  p.end_bend_q4 = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  l = the_line();
+  ASSERT_NE(l, nullptr);
+  EXPECT_EQ(l->points, 13);
 }
 
 TEST(Lines, AChainEndAcrossASkippedScanLineIsLeftOut) {
@@ -1257,6 +1327,9 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
     LineParams p;
     p.cross_scan_spacing_px = 8;  // the cross scans' walk is pinned too, whatever the default
     p.max_edges_per_scan = st.edges;
+    // As recorded: the scan lines that follow one which found a line behind take no more edges
+    // than the others (max_edges_after_behind only sets a count; the walks are the same).
+    p.max_edges_after_behind = st.edges;
     p.min_green_px = st.min_green;
     p.min_line_contrast_y = st.contrast_y;
     p.min_line_contrast_pct = st.contrast_pct;

@@ -1335,19 +1335,26 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
       // End bend (LineParams::end_bend_q4): a chain that ran on from one line onto another at a
       // small angle (a far line meeting the line along the wall) fits within the limits, but its
       // last two points lie off the line on one side, the outer one farther: the line is fitted
-      // again without them (and again, while its end still bends).
+      // again without them (and again, while its end still bends). A fit through a shallow V
+      // leaves both ends bent so: the end whose outer point lies farther off is cut (the short
+      // arm beyond the turn; the first end cut its start two points at a time).
       if (p.end_bend_q4 > 0 && n >= min_points + 2) {
         const auto dist = [&](int m) {
           return ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 - (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) /
                  kOneQ14;
         };
         int trim_end = -1;
-        for (int end = 0; end < 2 && trim_end < 0; ++end) {
+        std::int32_t trim_off = 0;
+        for (int end = 0; end < 2; ++end) {
           const int outer = end == 0 ? 0 : n - 1, inner = end == 0 ? 1 : n - 2;
           const std::int32_t d_out = dist(outer), d_in = dist(inner);
-          if ((d_out > p.end_bend_q4 && d_in > 0 && d_out > d_in) ||
-              (d_out < -p.end_bend_q4 && d_in < 0 && d_out < d_in))
+          const std::int32_t off = d_out < 0 ? -d_out : d_out;
+          if (((d_out > p.end_bend_q4 && d_in > 0 && d_out > d_in) ||
+               (d_out < -p.end_bend_q4 && d_in < 0 && d_out < d_in)) &&
+              (trim_end < 0 || off > trim_off)) {
             trim_end = end;
+            trim_off = off;
+          }
         }
         if (trim_end >= 0) {
           if (depth + 1 > kMaxSplitRanges) {
@@ -1393,7 +1400,8 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   if (p.scan_spacing_px < kMinScanSpacingPx || p.scan_spacing_px > kMaxScanSpacingPx || p.min_green_px < 1 || p.max_line_width_px < 1 ||
       p.min_border_white_px < 1 || p.min_line_points < 2 || p.max_scan_gap < 1 ||
       p.min_line_points > kMaxScanLines || p.max_edges_per_scan < 1 ||
-      p.max_edges_per_scan > kMaxEdgesPerScan || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
+      p.max_edges_per_scan > kMaxEdgesPerScan || p.max_edges_after_behind < 1 ||
+      p.max_edges_after_behind > kMaxEdgesPerScan || p.line_width_mm < 1 || p.line_width_mm > kMaxLineWidthMm ||
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
@@ -1522,7 +1530,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     // further_after_behind the scan line after one that found a field line there.
     const bool scheduled = scan % p.further_scan_every == 0;
     const bool follows = !scheduled && behind_before >= 0 && p.further_after_behind;
-    const std::int32_t edges_here = scheduled || follows ? p.max_edges_per_scan : 1;
+    const std::int32_t edges_here =
+        !follows ? (scheduled ? p.max_edges_per_scan : 1)
+        : p.max_edges_after_behind > p.max_edges_per_scan ? p.max_edges_after_behind
+                                                          : p.max_edges_per_scan;
     // Such a scan line looks for that line's continuation: as far as the line lay on the scan
     // line before, plus the slope a chain may take from one scan line to the next.
     const std::int32_t reach_here =

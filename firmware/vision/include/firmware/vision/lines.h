@@ -6,7 +6,8 @@
 // 32-bit Q16, and the search ends just past the horizon. The paper's rule stops each at its first
 // accepted edge; by default every second scan line goes on past a field line to one more edge, and
 // so does the next one when it found a field line there (max_edges_per_scan 2, further_scan_every
-// 2, further_after_behind; max_edges_per_scan 1 restores the paper's rule), never past the border:
+// 2, further_after_behind, with up to max_edges_after_behind 3 edges there; max_edges_per_scan 1
+// restores the paper's rule), never past the border:
 // green, then a run of white, unknown and - given the Y band - carpet-labelled pixels brighter
 // than the carpet's running level (min_line_contrast_*: far lines thinner than a pixel, which the
 // cube labels green), then green again is a field line when the run, projected onto the floor, is
@@ -118,6 +119,12 @@ struct LineParams {
   // the wall is most of what further_scan_every 1 costs. Measured in docs/evaluation.md ("Lines,
   // session 5").
   bool further_after_behind = true;
+  // Edges such a following scan line may accept, 1..kMaxEdgesPerScan (it looks as far as
+  // max_edges_per_scan when smaller). A line behind a line behind is in view there as well: a
+  // T's bar behind a box's line, the far side of the centre circle. The scheduled scan lines keep
+  // max_edges_per_scan; a third edge on all of them costs more than the 3 ms budget leaves
+  // (docs/evaluation.md, "Lines, session 7").
+  std::int32_t max_edges_after_behind = 3;
   // Past a field line, the search for the next edge ends this many pixels beyond it (0: at the
   // horizon). The lines behind the nearest one lie close behind it in the image (a T's bar, the
   // other side of a box or circle); beyond 48 px the lab evaluation found no more (docs/
@@ -188,9 +195,10 @@ struct LineParams {
   // A fitted line whose two points at one end both lie off it on the same side, the outer one
   // farther and more than this (Q4), is fitted again without them: a chain that ran on around a
   // corner too shallow for the offset limit (a line meeting the far line along the wall at a T)
-  // is reported bent past the corner by a few pixels otherwise. 0: off. 0.5 px: lab seeds 1-12
-  // walking +5 pieces, standing unchanged, no false positive (docs/evaluation.md, "Lines,
-  // session 5").
+  // is reported bent past the corner by a few pixels otherwise. When both ends bend, the one
+  // whose outer point lies farther off is cut. 0: off. 0.5 px: lab seeds 1-12 walking +5 pieces,
+  // standing unchanged, no false positive (docs/evaluation.md, "Lines, session 5"; the choice of
+  // end, session 7: +1 standing).
   std::int32_t end_bend_q4 = 8;
   // A chain's first or last point that lies beyond a scan line without a point of the chain
   // (chains bridge max_scan_gap) is left out of its fit while the rest still has the points it
