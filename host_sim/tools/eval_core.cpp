@@ -229,6 +229,7 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_SPACING")) p.lines.scan_spacing_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_BEHIND_POINTS")) p.lines.min_behind_line_points = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_AFTER_BEHIND")) p.lines.further_after_behind = std::atoi(e) != 0;
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_MIN_GREEN")) p.lines.min_green_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES_AFTER_BEHIND")) p.lines.max_edges_after_behind = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_END_BEND_Q4")) p.lines.end_bend_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_GAP_ENDS")) p.lines.drop_gap_ends = std::atoi(e) != 0;
@@ -243,6 +244,27 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_MIN_POINTS")) p.lines.min_line_points = std::atoi(e);
   p.camera.body_height_dmm =
       static_cast<std::int32_t>(std::lround(sim::BodyPose{}.height_mm * 10.0));
+  // The world model says which object types there are (the corridors: no goals, but boxes of
+  // the goals' colours): the recogniser reports only those.
+  unsigned types = 0;
+  for (const sim::Object& o : w.objects) {
+    using T = v::ObjectType;
+    switch (o.kind) {
+      case sim::ObjectKind::kBall: types |= v::object_type_bit(T::kBall); break;
+      case sim::ObjectKind::kBeacon:
+        types |= v::object_type_bit(T::kBeaconPinkOverYellow) |
+                 v::object_type_bit(T::kBeaconYellowOverPink) |
+                 v::object_type_bit(T::kBeaconPinkOverBlue) |
+                 v::object_type_bit(T::kBeaconBlueOverPink);
+        break;
+      case sim::ObjectKind::kGoal: types |= v::kGoalTypes; break;
+      case sim::ObjectKind::kRobot:
+        types |= v::object_type_bit(T::kRobotRed) | v::object_type_bit(T::kRobotDarkBlue);
+        break;
+      default: break;
+    }
+  }
+  p.objects.types = static_cast<std::uint16_t>(types);
   bool goal_seen = false, robot_seen = false;
   for (const sim::Primitive& pr : w.primitives) {
     const sim::Object& o = w.objects[static_cast<std::size_t>(pr.object)];

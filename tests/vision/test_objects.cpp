@@ -1,3 +1,4 @@
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -107,6 +108,43 @@ TEST(Objects, BallBeaconGoalAndRobot) {
   }
   Golden g("vision_objects");
   EXPECT_TRUE(g.digest("scene", d));
+}
+
+TEST(Objects, OnlyTheTypesOfTheWorldModelAreReported) {
+  // The scene of BallBeaconGoalAndRobot in a world without goals (ObjectParams::types, the
+  // corridors of host_sim): the blue box is no goal there, and every other report is the same,
+  // field for field.
+  Scene s;
+  s.disc(100, 120, 10, Label::kOrange);
+  s.box(160, 10, 171, 21, Label::kPink);
+  s.box(160, 22, 171, 33, Label::kYellow);
+  s.box(20, 38, 69, 56, Label::kBlue);
+  s.box(175, 70, 199, 85, Label::kRed);
+  const ObjectList all = s.recognise();
+  ASSERT_NE(find(all, ObjectType::kGoalBlue), nullptr);
+  ObjectParams no_goals;
+  no_goals.types = kAllObjectTypes & ~kGoalTypes;
+  const ObjectList l = s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, no_goals);
+  EXPECT_EQ(find(l, ObjectType::kGoalBlue), nullptr);
+  EXPECT_EQ(l.count, all.count - 1);
+  static_assert(sizeof(VisionObject) == 32, "no padding: memcmp compares the fields");
+  int k = 0;
+  for (int i = 0; i < all.count; ++i) {
+    if (all.objects[i].type == ObjectType::kGoalBlue) continue;
+    ASSERT_LT(k, l.count);
+    EXPECT_EQ(std::memcmp(&l.objects[k], &all.objects[i], sizeof(VisionObject)), 0) << i;
+    ++k;
+  }
+  // Only the ball: the bits above the nine types are ignored.
+  ObjectParams ball;
+  ball.types = static_cast<std::uint16_t>(object_type_bit(ObjectType::kBall) | 0xfe00u);
+  const ObjectList b = s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, ball);
+  ASSERT_EQ(b.count, 1);
+  EXPECT_EQ(b.objects[0].type, ObjectType::kBall);
+  // None: nothing.
+  ObjectParams none;
+  none.types = 0;
+  EXPECT_EQ(s.recognise_pose(CameraPose{kTilt10Down, 0, 0, 0, 0}, none).count, 0);
 }
 
 TEST(Objects, AspectConformityGivesTheProbability) {

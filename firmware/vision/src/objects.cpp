@@ -429,7 +429,10 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
                        ObjectList& out, const LabelImage* labels) {
   out.count = 0;
   if (width <= 0 || height <= 0) return;
-  auto emit = [&out](const VisionObject& o) {
+  // Only the types the world contains are reported (ObjectParams::types); the others are
+  // recognised as before and dropped here, so the reported ones do not change.
+  auto emit = [&out, &p](const VisionObject& o) {
+    if ((p.types & object_type_bit(o.type)) == 0) return;
     if (out.count < kMaxObjects) out.objects[out.count++] = o;
   };
   auto above = [&](std::int32_t u_q4, std::int32_t v_q4) {

@@ -59,6 +59,15 @@ enum class ObjectType : std::uint8_t {
   kRobotDarkBlue = 8,
 };
 
+// Object types as bits of ObjectParams::types.
+inline constexpr int kObjectTypeCount = 9;
+constexpr std::uint16_t object_type_bit(ObjectType t) {
+  return static_cast<std::uint16_t>(1u << static_cast<unsigned>(t));
+}
+inline constexpr std::uint16_t kAllObjectTypes = (1u << kObjectTypeCount) - 1;
+inline constexpr std::uint16_t kGoalTypes =
+    object_type_bit(ObjectType::kGoalYellow) | object_type_bit(ObjectType::kGoalBlue);
+
 // The field has one ball, four beacons and two goals; a legged-league team has four robots.
 inline constexpr int kMaxRobotsPerColour = 4;
 inline constexpr int kMaxObjects = 1 + 4 + 2 + 2 * kMaxRobotsPerColour;  // 15
@@ -112,6 +121,13 @@ struct ObjectParams {
   // more than this above the horizon, beacons must reach above it by at least minus this, and
   // where the horizon crosses a goal or a robot is judged to within this.
   std::int32_t horizon_margin_q4 = 8 * 16;
+  // The object types the robot's world contains (object_type_bit of each; the bits above
+  // kObjectTypeCount are ignored): a type not in the world model is never reported. The field
+  // has them all; the paper's section IV setting outside the field (host_sim's corridors) has no
+  // goals, but boxes of the goals' colours, which a goal seen from its side cannot be told from
+  // (docs/evaluation.md, "Objects: the corridors"). As LineParams::enabled, host_sim sets it
+  // from the world file.
+  std::uint16_t types = kAllObjectTypes;
 };
 
 struct VisionObject {
