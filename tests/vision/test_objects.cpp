@@ -73,13 +73,18 @@ TEST(Objects, ConformityIsTheRatio) {
   EXPECT_EQ(conformity_q15(0, 7), 0);
 }
 
-TEST(Objects, BallBeaconGoalAndRobot) {
-  Scene s;
+// A ball, a pink-over-yellow beacon, a blue goal and a red robot whose box ends at robot_bottom.
+void ball_beacon_goal_and_robot(Scene& s, int robot_bottom) {
   s.disc(100, 120, 10, Label::kOrange);
   s.box(160, 10, 171, 21, Label::kPink);    // 12 x 12 above
   s.box(160, 22, 171, 33, Label::kYellow);  // 12 x 12 below: aspect 24/12 = 2.0
   s.box(20, 38, 69, 56, Label::kBlue);      // goal 50 x 19 across the horizon
-  s.box(175, 70, 199, 85, Label::kRed);
+  s.box(175, 70, 199, robot_bottom, Label::kRed);
+}
+
+TEST(Objects, BallBeaconGoalAndRobot) {
+  Scene s;
+  ball_beacon_goal_and_robot(s, 85);
   const ObjectList l = s.recognise();
   const VisionObject* ball = find(l, ObjectType::kBall);
   ASSERT_NE(ball, nullptr);
@@ -115,11 +120,7 @@ TEST(Objects, OnlyTheTypesOfTheWorldModelAreReported) {
   // corridors of host_sim): the blue box is no goal there, and every other report is the same,
   // field for field.
   Scene s;
-  s.disc(100, 120, 10, Label::kOrange);
-  s.box(160, 10, 171, 21, Label::kPink);
-  s.box(160, 22, 171, 33, Label::kYellow);
-  s.box(20, 38, 69, 56, Label::kBlue);
-  s.box(175, 70, 199, 85, Label::kRed);
+  ball_beacon_goal_and_robot(s, 85);
   const ObjectList all = s.recognise();
   ASSERT_NE(find(all, ObjectType::kGoalBlue), nullptr);
   ObjectParams no_goals;
@@ -596,11 +597,7 @@ TEST(Objects, OnlyTheLargestCandidatesOfAColourAreConsidered) {
 TEST(Objects, DegenerateParametersAndFramesStayDefined) {
   // Zero sizes and minimums, a zero threshold: every rule's division is guarded.
   Scene s;
-  s.disc(100, 120, 10, Label::kOrange);
-  s.box(160, 10, 171, 21, Label::kPink);
-  s.box(160, 22, 171, 33, Label::kYellow);
-  s.box(20, 38, 69, 56, Label::kBlue);
-  s.box(175, 70, 199, 159, Label::kRed);
+  ball_beacon_goal_and_robot(s, 159);
   ObjectParams p{};
   p.ball_diameter_mm = p.beacon_height_mm = p.beacon_diameter_mm = 0;
   p.goal_height_mm = p.robot_height_mm = p.robot_centre_behind_mm = 0;
