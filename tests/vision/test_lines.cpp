@@ -370,6 +370,73 @@ TEST(Lines, AThinLineLabelledGreenIsFoundByItsLuminance) {
   EXPECT_EQ(detect_lines(*img, &yuv, cam, hz, bad, *out), LineStatus::kBadParams);
 }
 
+TEST(Lines, AFarLineJustBeforeTheWallIsFoundAtTheLuminanceDip) {
+  // A far line two rows below the wall's base (rows 83-84), the carpet between them (rows 81-82)
+  // blurred brighter than the carpet, the base itself (row 80) brighter still: every pixel from
+  // the line to the wall counts as paint, so the scan's run goes on into the wall and is the
+  // border. Only the Y band's dip between the line and the wall tells them apart
+  // (LineParams::wall_dip_px).
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(80);  // the wall on rows 68-79, carpet from row 80
+  std::vector<std::uint8_t> luma(208 * 160, 48);
+  const auto paint_rows = [&](std::initializer_list<std::pair<int, int>> rows) {
+    std::fill(luma.begin(), luma.end(), std::uint8_t{48});
+    for (int y = 0; y < 80; ++y)
+      for (int x = 0; x < 208; ++x) luma[y * 208 + x] = 140;
+    for (const auto& [y, v] : rows)
+      for (int x = 0; x < 208; ++x) luma[y * 208 + x] = static_cast<std::uint8_t>(v);
+  };
+  YCbCrFrame yuv{luma.data(), luma.data(), luma.data(), 208, 160, 208, false};
+  auto out = std::make_unique<LineResult>();
+  const auto field_lines = [&]() {
+    std::vector<const FieldLine*> v;
+    for (int k = 0; k < out->line_count; ++k)
+      if (out->lines[k].type == LineType::kFieldLine) v.push_back(&out->lines[k]);
+    return v;
+  };
+  // Carpet 48; its brighter limit is 48 x 1.4 = 67: 68 and 70 count as paint. The line peaks at
+  // 90, the gap falls to 68 (22 below), the base rises to 86 (18 above it).
+  paint_rows({{80, 86}, {81, 70}, {82, 68}, {83, 88}, {84, 90}});
+  LineParams p;
+  p.wall_dip_px = 0;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  ASSERT_GE(out->line_count, 1);  // the border, from the line's first row
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, &yuv, cam, hz, LineParams{}, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  auto lines = field_lines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NEAR(lines[0]->mean_y_q4 / 16.0, 84.0, 0.5);  // the middle of rows 83-84
+  EXPECT_GE(lines[0]->points, 40);
+  // The wall's base alone rises without a fall: the border only.
+  paint_rows({{80, 86}, {81, 70}});
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  EXPECT_GE(out->line_count, 1);
+  // A fall of less than min_line_contrast_y (16) is no gap: the line's 90 over a gap of 78.
+  paint_rows({{80, 86}, {81, 80}, {82, 78}, {83, 88}, {84, 90}});
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  // Nor is a fall with no rise after it within wall_dip_px: over 4 px (rows 84-81) the search
+  // ends in the gap; over 5 it reaches the base.
+  paint_rows({{80, 86}, {81, 70}, {82, 68}, {83, 88}, {84, 90}});
+  p.wall_dip_px = 4;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  p.wall_dip_px = 5;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(field_lines().size(), 1u);
+  // Labels only: no Y band, no dip.
+  ASSERT_EQ(detect_lines(*img, nullptr, cam, hz, LineParams{}, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  for (const std::int32_t bad : {-1, kMaxWallDipPx + 1}) {
+    p.wall_dip_px = bad;
+    EXPECT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kBadParams) << bad;
+  }
+}
+
 TEST(Lines, AChainAroundACornerIsSplitIntoTwoLines) {
   // Two lines meeting at about 30 degrees: the scan lines' edge points chain around the corner
   // (the join tolerance allows it), the fit of the whole chain is poor, and the split at the
@@ -643,6 +710,9 @@ TEST(Lines, IntersectionsNeedARightAngleOnTheFloorAndOneSegmentThroughTheCrossin
   LineParams far;
   far.intersection_on_px = far.intersection_reach_px;
   far.max_point_offset_q4 = 32;  // as for the V above: the arms' chains reach the corner
+  // ... and the left arm's blurred end is not split off as at the default (bend_split): the
+  // arm runs on to 87 px, within intersection_on_px of the crossing.
+  far.bend_split = false;
   ASSERT_EQ(detect_lines(*gap, cam, hz, far, *out), LineStatus::kOk);
   EXPECT_EQ(out->intersection_count, 1);
   // The parameters are checked.
@@ -978,10 +1048,12 @@ TEST(Lines, ALineWhoseEndBendsOntoAnotherIsCutAtTheBend) {
 
 TEST(Lines, WhenBothEndsBendTheOneThatBendsMoreIsCut) {
   // A line falling a pixel and a half over nine scan lines that turns onto another rising two
-  // pixels over the next four: a shallow V, within the offset limits, so no corner split. Fitted
-  // through both arms, the line leaves both ends on the same side, and each passes the end bend's
-  // test (the first two points 0.7 and 0.2 px off, the last two 1.1 and 0.6 px); the end beyond
-  // the turn bends more, and it is the one cut: the line keeps its start and ends at the turn.
+  // pixels over the next four: a shallow V, within the offset limits, so no corner split by the
+  // offsets. Fitted through both arms, the line leaves both ends on the same side, and each
+  // passes the end bend's test (the first two points 0.7 and 0.2 px off, the last two 1.1 and
+  // 0.6 px). Both arms are long enough for a line (min_line_points 4): the chain is split at its
+  // corner (bend_split). Without that, the end beyond the turn bends more, and it is the one
+  // cut: the line keeps its start and ends at the turn.
   const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
   const Horizon hz = compute_horizon(cam, 208);
   auto img = field_image(52);
@@ -1003,6 +1075,27 @@ TEST(Lines, WhenBothEndsBendTheOneThatBendsMoreIsCut) {
     return nullptr;
   };
   ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  // Split at the corner (x = 55.5, the farthest point from the chord, left out of both): the
+  // first arm 23.5-51.5 with 8 points, the second 59.5-71.5 with 4.
+  {
+    const FieldLine* first = nullptr;
+    const FieldLine* second = nullptr;
+    for (int k = 0; k < out->line_count; ++k) {
+      const FieldLine& f = out->lines[k];
+      if (f.mean_y_q4 <= 100 * 16) continue;
+      (std::min(f.x0_q4, f.x1_q4) < 40 * 16 ? first : second) = &f;
+    }
+    ASSERT_NE(first, nullptr);
+    ASSERT_NE(second, nullptr);
+    EXPECT_EQ(first->points, 8);
+    EXPECT_NEAR(std::min(first->x0_q4, first->x1_q4) / 16.0, 23.5, 0.5);
+    EXPECT_NEAR(std::max(first->x0_q4, first->x1_q4) / 16.0, 51.5, 0.5);
+    EXPECT_EQ(second->points, 4);
+    EXPECT_NEAR(std::min(second->x0_q4, second->x1_q4) / 16.0, 59.5, 0.5);
+    EXPECT_NEAR(std::max(second->x0_q4, second->x1_q4) / 16.0, 71.5, 0.5);
+  }
+  p.bend_split = false;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
   const FieldLine* l = the_line();
   ASSERT_NE(l, nullptr);
   // Cut at the start instead (end 0 tested first, until session 7), the line lost its first arm
@@ -1010,12 +1103,83 @@ TEST(Lines, WhenBothEndsBendTheOneThatBendsMoreIsCut) {
   EXPECT_EQ(l->points, 9);
   EXPECT_NEAR(std::min(l->x0_q4, l->x1_q4) / 16.0, 23.5, 0.5);
   EXPECT_NEAR(std::max(l->x0_q4, l->x1_q4) / 16.0, 55.5, 0.5);
-  // With the end bend off, the line is fitted through both arms.
+  // With the end bend off and the corner test off (corner_residual_q4: the V's residual is above
+  // it and halves in each arm), the line is fitted through both arms.
   p.end_bend_q4 = 0;
+  p.corner_residual_q4 = 0;
   ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
   l = the_line();
   ASSERT_NE(l, nullptr);
   EXPECT_EQ(l->points, 13);
+}
+
+TEST(Lines, AShallowCornerIsSplitWhenBothArmsFitBetter) {
+  // A line across the view for seven scan lines that turns onto another rising half a pixel a
+  // scan line (7 degrees) for six: within the offset limits, so the chain is fitted whole, with a
+  // residual of 7/16 px. Split at its corner, each arm fits exactly (LineParams::
+  // corner_residual_q4). The end bend (which would split this V too) is off, to test the corner
+  // test alone.
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  const auto draw = [](const std::vector<int>& mid2) {
+    auto img = field_image(52);
+    // Run middles in half rows at the scan lines x = 23, 27, ...: three rows round a whole row,
+    // four round a half.
+    for (std::size_t i = 0; i < mid2.size(); ++i) {
+      const int y0 = mid2[i] % 2 ? (mid2[i] - 3) / 2 : mid2[i] / 2 - 1;
+      const int y1 = mid2[i] % 2 ? y0 + 3 : y0 + 2;
+      const int x0 = 22 + 4 * static_cast<int>(i);
+      for (int x = x0; x < x0 + 4; ++x)
+        for (int y = y0; y <= y1; ++y) img->px[y][x] = label_index(Label::kWhite);
+    }
+    return img;
+  };
+  auto out = std::make_unique<LineResult>();
+  LineParams p;
+  p.cross_scan_spacing_px = 0;
+  p.end_bend_q4 = 0;
+  const auto lines_below = [&]() {
+    std::vector<const FieldLine*> v;
+    for (int k = 0; k < out->line_count; ++k)
+      if (out->lines[k].mean_y_q4 > 100 * 16) v.push_back(&out->lines[k]);
+    return v;
+  };
+  auto v = draw({240, 240, 240, 240, 240, 240, 240, 241, 242, 243, 244, 245, 246});
+  ASSERT_EQ(detect_lines(*v, cam, hz, p, *out), LineStatus::kOk);
+  auto lines = lines_below();
+  ASSERT_EQ(lines.size(), 2u);
+  // The corner point (x = 47.5) is left out of both arms.
+  EXPECT_EQ(lines[0]->points, 6);
+  EXPECT_NEAR(std::max(lines[0]->x0_q4, lines[0]->x1_q4) / 16.0, 43.5, 0.5);
+  EXPECT_EQ(lines[0]->residual_q4, 0);
+  EXPECT_EQ(lines[1]->points, 6);
+  EXPECT_NEAR(std::min(lines[1]->x0_q4, lines[1]->x1_q4) / 16.0, 51.5, 0.5);
+  EXPECT_EQ(lines[1]->residual_q4, 0);
+  LineParams whole = p;
+  whole.corner_residual_q4 = 0;
+  ASSERT_EQ(detect_lines(*v, cam, hz, whole, *out), LineStatus::kOk);
+  lines = lines_below();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]->points, 13);
+  EXPECT_GE(lines[0]->residual_q4, p.corner_residual_q4);
+  // A turn of 3.6 degrees (a quarter pixel a scan line) is below corner_min_sin_q14 (5 degrees):
+  // its residual (4/16 px) reaches the limit, but the chain stays one line. So does a straight one.
+  for (const auto& mid2 : {std::vector<int>{240, 240, 240, 240, 240, 240, 240, 240, 241, 241, 242,
+                                            242, 243, 243, 243},
+                           std::vector<int>(13, 240)}) {
+    auto img = draw(mid2);
+    ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+    lines = lines_below();
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_EQ(lines[0]->points, static_cast<int>(mid2.size()));
+  }
+  for (int k = 0; k < 3; ++k) {
+    LineParams bad = p;
+    if (k == 0) bad.corner_residual_q4 = -1;
+    if (k == 1) bad.corner_min_sin_q14 = -1;
+    if (k == 2) bad.corner_min_sin_q14 = 16385;
+    EXPECT_EQ(detect_lines(*v, cam, hz, bad, *out), LineStatus::kBadParams) << k;
+  }
 }
 
 TEST(Lines, AChainEndAcrossASkippedScanLineIsLeftOut) {
@@ -1314,12 +1478,16 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
   struct Setting {
     const char* key;
     bool luma;
-    std::int32_t edges, min_green, contrast_y, contrast_pct;
+    std::int32_t edges, min_green, contrast_y, contrast_pct, wall_dip;
   };
-  const Setting settings[] = {{"scan_default", true, 1, 2, 16, 40},
-                              {"scan_edges4", true, 4, 2, 16, 40},
-                              {"scan_loose", true, 2, 1, 1, 0},
-                              {"scan_labels_only", false, 2, 2, 16, 40}};
+  // The first four as recorded with the general loops, before the wall dip (its search reads
+  // the Y band along the scan line by the same steps whatever the walk; the fifth pins it on
+  // every target).
+  const Setting settings[] = {{"scan_default", true, 1, 2, 16, 40, 0},
+                              {"scan_edges4", true, 4, 2, 16, 40, 0},
+                              {"scan_loose", true, 2, 1, 1, 0, 0},
+                              {"scan_labels_only", false, 2, 2, 16, 40, 0},
+                              {"scan_wall_dip", true, 2, 2, 16, 40, 20}};
   auto out = std::make_unique<LineResult>();
   Golden g("vision_lines_scan");
   std::int32_t field_edges = 0, border_edges = 0, cross_edges = 0;
@@ -1333,6 +1501,7 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
     p.min_green_px = st.min_green;
     p.min_line_contrast_y = st.contrast_y;
     p.min_line_contrast_pct = st.contrast_pct;
+    p.wall_dip_px = st.wall_dip;
     Digest d;
     for (const std::int32_t tilt_urad : {-300000, -120000}) {
       for (const std::int32_t roll_urad : rolls_urad) {

@@ -590,6 +590,45 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   return true;
 }
 
+// A far line just in front of the wall (LineParams::wall_dip_px): the carpet between them is a
+// pixel or two, blurred brighter than the carpet, so the scan's run goes on from the line into
+// the wall's base and is typed the border (or, without white, is no edge). The Y band still shows
+// the gap: Y rises to the line's peak, falls by min_line_contrast_y or more, and rises again by as
+// much towards the wall. Searched over the run's first wall_dip_px pixels from start (the run's
+// first pixel); on a dip, returns the number of pixels before the fall (the line's run, whose
+// pixels beyond the first one with a brightness of the carpet's level plus the contrast must hold
+// one) and 0 otherwise. The wall's base seen without a line before it rises without a fall.
+std::int32_t line_before_dip(const CarpetTest& ct, std::int32_t g_q4, const Walk& start,
+                             const LineParams& p) {
+  const LabelImage& img = *ct.img;
+  const std::int32_t n = start.left < p.wall_dip_px ? start.left : p.wall_dip_px;
+  const std::int32_t contrast = p.min_line_contrast_y;
+  Walk q = start;
+  std::int32_t peak = -1, fall_at = -1, low = 0;
+  bool lit = false;
+  for (std::int32_t i = 0; i < n; ++i, q.fx += q.step_x, q.fy += q.step_y) {
+    const std::int32_t x = q.fx >> 16, y = q.fy >> 16;
+    // The last row's tag bytes carry no luminance: no dip is measured across them.
+    if (y == img.height - 1 && x < ct.tag_end) return 0;
+    const std::int32_t yv = ct.luma[y * ct.stride + x];
+    if (fall_at < 0) {
+      if (yv > peak) peak = yv;
+      if (img.px[y][x] == kWhite ||
+          brighter(yv * 16, g_q4, ct.contrast_q4, ct.contrast_pct))
+        lit = true;
+      if (lit && i > 0 && yv <= peak - contrast) {
+        fall_at = i;
+        low = yv;
+      }
+    } else if (yv < low) {
+      low = yv;
+    } else if (yv >= low + contrast) {
+      return fall_at;
+    }
+  }
+  return 0;
+}
+
 // seek_general walks carpet from the walk's position until a run can start: a white or unknown
 // pixel after at least min_green carpet pixels, or a carpet-labelled pixel brighter than the
 // carpet's running level. Returns false when the walk reaches stop_left first; otherwise the walk
@@ -1296,9 +1335,42 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
           if (d > worst_q4) worst_q4 = d;
         }
       }
-      if (!fitted || fl.residual_q4 > p.max_residual_q4 || worst_q4 > p.max_point_offset_q4) {
-        if (!fitted || n < 2 * min_points - 1) continue;
-        // Q4 coordinates below 2^13: the cross products stay below 2^28.
+      // End bend (LineParams::end_bend_q4): a chain that ran on from one line onto another at a
+      // small angle (a far line meeting the line along the wall) fits within the limits, but its
+      // last two points lie off the line on one side, the outer one farther: the line is fitted
+      // again without them (and again, while its end still bends). A fit through a shallow V
+      // leaves both ends bent so: the end whose outer point lies farther off is cut (the short
+      // arm beyond the turn; the first end cut its start two points at a time). A chain long
+      // enough for two lines (LineParams::bend_split) is split at its corner instead, as one that
+      // fits badly: both arms of a junction at a small angle are lines.
+      const bool fits = fitted && fl.residual_q4 <= p.max_residual_q4 &&
+                        worst_q4 <= p.max_point_offset_q4;
+      int trim_end = -1;
+      if (fits) {
+        if (!keep(fl)) continue;
+        if (p.end_bend_q4 > 0 && n >= min_points + 2) {
+          const auto dist = [&](int m) {
+            return ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
+                    (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) /
+                   kOneQ14;
+          };
+          std::int32_t trim_off = 0;
+          for (int end = 0; end < 2; ++end) {
+            const int outer = end == 0 ? 0 : n - 1, inner = end == 0 ? 1 : n - 2;
+            const std::int32_t d_out = dist(outer), d_in = dist(inner);
+            const std::int32_t off = d_out < 0 ? -d_out : d_out;
+            if (((d_out > p.end_bend_q4 && d_in > 0 && d_out > d_in) ||
+                 (d_out < -p.end_bend_q4 && d_in < 0 && d_out < d_in)) &&
+                (trim_end < 0 || off > trim_off)) {
+              trim_end = end;
+              trim_off = off;
+            }
+          }
+        }
+      }
+      // The member farthest from the chord between the chain's ends: its corner, if it has one.
+      // Q4 coordinates below 2^13: the cross products stay below 2^28.
+      const auto corner = [&] {
         const std::int32_t ax = xs[0], ay = ys[0];
         const std::int32_t bx = xs[n - 1] - ax, by = ys[n - 1] - ay;
         int split = -1;
@@ -1311,60 +1383,71 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
             split = m;
           }
         }
+        return split;
+      };
+      // The corner point is dropped from both parts: it may lie on either line (or between them,
+      // blurred), and on the wrong one it stretches that line past the corner. A part that would
+      // be too short without it keeps it (LineParams::keep_short_corner): it must then fit within
+      // the limits with it.
+      const auto short_before = [&](int split) {
+        return p.keep_short_corner && split < min_points && split + 1 >= min_points;
+      };
+      const auto short_after = [&](int split) {
+        return p.keep_short_corner && n - 1 - split < min_points && n - split >= min_points;
+      };
+      // The parts of a split at the corner: both long enough to be fitted.
+      const auto parts_long_enough = [&](int at) {
+        return at - (short_before(at) ? 0 : 1) + 1 >= min_points &&
+               n - (at + (short_after(at) ? 0 : 1)) >= min_points;
+      };
+      int split = -1;
+      if (trim_end >= 0 && p.bend_split && n >= 2 * min_points - 1) {
+        const int at = corner();
+        if (at > 0 && parts_long_enough(at)) split = at;
+      }
+      if (fits && trim_end < 0 && p.corner_residual_q4 > 0 &&
+          fl.residual_q4 >= p.corner_residual_q4 && n >= 2 * min_points - 1) {
+        // A straight chain's residual is its points' rounding to half pixels; one that turns a
+        // corner too shallow for the limits (a far T seen at a grazing angle: its bar and stem
+        // 10-15 degrees apart in the image) leaves more. Split at the corner when both parts fit
+        // with at most half the residual each (LineParams::corner_residual_q4).
+        const int at = corner();
+        FieldLine a{}, b{};
+        if (at > 0) {
+          const int a_last = at - (short_before(at) ? 0 : 1), b_first = at + (short_after(at) ? 0 : 1);
+          if (parts_long_enough(at) &&
+              fit_line(xs, ys, a_last + 1, &a) && fit_line(xs + b_first, ys + b_first, n - b_first, &b) &&
+              2 * a.residual_q4 <= fl.residual_q4 && 2 * b.residual_q4 <= fl.residual_q4) {
+            // Q14 directions: the cross product (Q28) is the sine of the turn, below 2^29.
+            std::int32_t turn = a.dir_x_q14 * b.dir_y_q14 - a.dir_y_q14 * b.dir_x_q14;
+            if (turn < 0) turn = -turn;
+            if (turn >= p.corner_min_sin_q14 * kOneQ14) split = at;
+          }
+        }
+      }
+      if (!fits || split >= 0) {
+        if (!fitted || n < 2 * min_points - 1) continue;
+        if (split < 0) split = corner();
         if (split < 0) continue;
         if (depth + 2 > kMaxSplitRanges) {
           out.lines_truncated = true;
           continue;
         }
-        // The corner point is dropped: it may lie on either line (or between them, blurred),
-        // and on the wrong one it stretches that line past the corner. The later part is pushed
-        // first so that lines come out in scan order.
-        // A part that would be too short without the corner point keeps it
-        // (LineParams::keep_short_corner): it must then fit within the limits with it.
-        const bool short_before =
-            p.keep_short_corner && split < min_points && split + 1 >= min_points;
-        const bool short_after =
-            p.keep_short_corner && n - 1 - split < min_points && n - split >= min_points;
+        // The later part is pushed first so that lines come out in scan order.
         stack[depth++] =
-            Range{static_cast<std::int16_t>(r.first + split + (short_after ? 0 : 1)), r.last};
+            Range{static_cast<std::int16_t>(r.first + split + (short_after(split) ? 0 : 1)), r.last};
         stack[depth++] =
-            Range{r.first, static_cast<std::int16_t>(r.first + split - (short_before ? 0 : 1))};
+            Range{r.first, static_cast<std::int16_t>(r.first + split - (short_before(split) ? 0 : 1))};
         continue;
       }
-      if (!keep(fl)) continue;
-      // End bend (LineParams::end_bend_q4): a chain that ran on from one line onto another at a
-      // small angle (a far line meeting the line along the wall) fits within the limits, but its
-      // last two points lie off the line on one side, the outer one farther: the line is fitted
-      // again without them (and again, while its end still bends). A fit through a shallow V
-      // leaves both ends bent so: the end whose outer point lies farther off is cut (the short
-      // arm beyond the turn; the first end cut its start two points at a time).
-      if (p.end_bend_q4 > 0 && n >= min_points + 2) {
-        const auto dist = [&](int m) {
-          return ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 - (ys[m] - fl.mean_y_q4) * fl.dir_x_q14) /
-                 kOneQ14;
-        };
-        int trim_end = -1;
-        std::int32_t trim_off = 0;
-        for (int end = 0; end < 2; ++end) {
-          const int outer = end == 0 ? 0 : n - 1, inner = end == 0 ? 1 : n - 2;
-          const std::int32_t d_out = dist(outer), d_in = dist(inner);
-          const std::int32_t off = d_out < 0 ? -d_out : d_out;
-          if (((d_out > p.end_bend_q4 && d_in > 0 && d_out > d_in) ||
-               (d_out < -p.end_bend_q4 && d_in < 0 && d_out < d_in)) &&
-              (trim_end < 0 || off > trim_off)) {
-            trim_end = end;
-            trim_off = off;
-          }
-        }
-        if (trim_end >= 0) {
-          if (depth + 1 > kMaxSplitRanges) {
-            out.lines_truncated = true;
-            continue;
-          }
-          stack[depth++] = trim_end == 0 ? Range{static_cast<std::int16_t>(r.first + 2), r.last}
-                                         : Range{r.first, static_cast<std::int16_t>(r.last - 2)};
+      if (trim_end >= 0) {
+        if (depth + 1 > kMaxSplitRanges) {
+          out.lines_truncated = true;
           continue;
         }
+        stack[depth++] = trim_end == 0 ? Range{static_cast<std::int16_t>(r.first + 2), r.last}
+                                       : Range{r.first, static_cast<std::int16_t>(r.last - 2)};
+        continue;
       }
       if (out.line_count >= kMaxLines) {
         out.lines_truncated = true;
@@ -1405,6 +1488,8 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
+      p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
+      p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
@@ -1587,9 +1672,10 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
       const std::int32_t below_y = wk.left == total ? y : (wk.fy - wk.step_y) >> 16;
       const std::int32_t run_start = wk.left;
+      const Walk run_walk = wk;
       wk = r.at;
       const std::int32_t white = r.white, bright = r.bright, run = r.pixels;
-      const std::int32_t last_x = r.last_x, last_y = r.last_y;
+      std::int32_t last_x = r.last_x, last_y = r.last_y;
       const std::uint8_t beyond = r.beyond;
       LineType type;
       RunFloor floor;
@@ -1599,6 +1685,21 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
                                        &floor)) == 1 ||
            (width < 0 && crossing_has_line_width(img, luma, stride, r.green_y_q4, rays,
                                                  across, x, y, last_x, last_y, floor, p)))) {
+        type = LineType::kFieldLine;
+      } else if (std::int32_t before = 0;
+                 p.wall_dip_px > 0 && luma != nullptr && run > 2 &&
+                 (before = line_before_dip(carpet, r.green_y_q4, run_walk, p)) > 0 &&
+                 (width = run_has_line_width(
+                      cam, rays, x, y, (run_walk.fx + (before - 1) * run_walk.step_x) >> 16,
+                      (run_walk.fy + (before - 1) * run_walk.step_y) >> 16, below_x, below_y, p,
+                      &floor)) == 1) {
+        // The line's run ends before the dip; the scan goes on from the dip's first pixel.
+        last_x = (run_walk.fx + (before - 1) * run_walk.step_x) >> 16;
+        last_y = (run_walk.fy + (before - 1) * run_walk.step_y) >> 16;
+        wk = run_walk;
+        wk.fx += before * wk.step_x;
+        wk.fy += before * wk.step_y;
+        wk.left -= before;
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
