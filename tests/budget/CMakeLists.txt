@@ -208,7 +208,7 @@ add_test(NAME budget_vision_gate_rejects_overrun
           "-DREPORT_ARGS=--gate|impossible=*:0.05" -P ${run_script})
 # Every firmware/vision function has a stage or inherits one: none may fall to "other".
 add_test(NAME budget_vision_stage_map_complete
-  COMMAND ${CMAKE_COMMAND} -DMAP=${vision_dir}/stage-map.txt -DPREFIXES=aibo::vision::
+  COMMAND ${CMAKE_COMMAND} -DMAP=${vision_dir}/stage-map.txt "-DPREFIXES=aibo::vision::|aibo::fx::"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckStageMap.cmake)
 set_tests_properties(budget_vision_stage_map_complete PROPERTIES
                      FIXTURES_REQUIRED budget_vision_counts LABELS "${AIBO_TARGET};budget")
@@ -260,7 +260,7 @@ if(TARGET budget_sim_workload)
       COMMAND ${CMAKE_COMMAND} ${sim_common} -DMODE=gates -DSUFFIX=-baseline
               "-DREPORT_ARGS=${gate_baseline}|--min-frames|5" -P ${run_script})
     add_test(NAME budget_sim_${name}_stage_map_complete
-      COMMAND ${CMAKE_COMMAND} -DMAP=${dir}/stage-map.txt -DPREFIXES=aibo::vision::
+      COMMAND ${CMAKE_COMMAND} -DMAP=${dir}/stage-map.txt "-DPREFIXES=aibo::vision::|aibo::fx::"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckStageMap.cmake)
     set_tests_properties(budget_sim_${name}_stage_map_complete PROPERTIES
                          FIXTURES_REQUIRED budget_sim_${name}_counts LABELS "${AIBO_TARGET};budget")
