@@ -590,45 +590,6 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   return true;
 }
 
-// A far line just in front of the wall (LineParams::wall_dip_px): the carpet between them is a
-// pixel or two, blurred brighter than the carpet, so the scan's run goes on from the line into
-// the wall's base and is typed the border (or, without white, is no edge). The Y band still shows
-// the gap: Y rises to the line's peak, falls by min_line_contrast_y or more, and rises again by as
-// much towards the wall. Searched over the run's first wall_dip_px pixels from start (the run's
-// first pixel); on a dip, returns the number of pixels before the fall (the line's run, whose
-// pixels beyond the first one with a brightness of the carpet's level plus the contrast must hold
-// one) and 0 otherwise. The wall's base seen without a line before it rises without a fall.
-std::int32_t line_before_dip(const CarpetTest& ct, std::int32_t g_q4, const Walk& start,
-                             const LineParams& p) {
-  const LabelImage& img = *ct.img;
-  const std::int32_t n = start.left < p.wall_dip_px ? start.left : p.wall_dip_px;
-  const std::int32_t contrast = p.min_line_contrast_y;
-  Walk q = start;
-  std::int32_t peak = -1, fall_at = -1, low = 0;
-  bool lit = false;
-  for (std::int32_t i = 0; i < n; ++i, q.fx += q.step_x, q.fy += q.step_y) {
-    const std::int32_t x = q.fx >> 16, y = q.fy >> 16;
-    // The last row's tag bytes carry no luminance: no dip is measured across them.
-    if (y == img.height - 1 && x < ct.tag_end) return 0;
-    const std::int32_t yv = ct.luma[y * ct.stride + x];
-    if (fall_at < 0) {
-      if (yv > peak) peak = yv;
-      if (img.px[y][x] == kWhite ||
-          brighter(yv * 16, g_q4, ct.contrast_q4, ct.contrast_pct))
-        lit = true;
-      if (lit && i > 0 && yv <= peak - contrast) {
-        fall_at = i;
-        low = yv;
-      }
-    } else if (yv < low) {
-      low = yv;
-    } else if (yv >= low + contrast) {
-      return fall_at;
-    }
-  }
-  return 0;
-}
-
 // seek_general walks carpet from the walk's position until a run can start: a white or unknown
 // pixel after at least min_green carpet pixels, or a carpet-labelled pixel brighter than the
 // carpet's running level. Returns false when the walk reaches stop_left first; otherwise the walk
@@ -1262,12 +1223,42 @@ bool gaps_hidden_by_nearer(const Chain& c, const LineResult& out, const std::int
   return any;
 }
 
+// The cross scans' filter on a fitted line (LineParams::cross_scan_spacing_px): steeper than 45
+// degrees in the image, nearer the scan direction up (ux, uy) than the horizon (hx, hy), and not
+// a line the scans up found already (the first up_lines of out): within kCrossDuplicateSinQ14 of
+// its direction and kCrossDuplicateQ4 of it. Q14 unit vectors, Q4 image coordinates below 2^13:
+// the products below 2^28.
+struct CrossKeep {
+  std::int32_t ux, uy, hx, hy, up_lines;
+};
+bool cross_keep(const CrossKeep& k, const LineResult& out, const FieldLine& fl) {
+  const std::int32_t along_up = (fl.dir_x_q14 * k.ux + fl.dir_y_q14 * k.uy) / kOneQ14;
+  const std::int32_t along_h = (fl.dir_x_q14 * k.hx + fl.dir_y_q14 * k.hy) / kOneQ14;
+  if ((along_up < 0 ? -along_up : along_up) < (along_h < 0 ? -along_h : along_h)) return false;
+  for (std::int32_t i = 0; i < k.up_lines; ++i) {
+    const FieldLine& o = out.lines[i];
+    const std::int32_t cr = (o.dir_x_q14 * fl.dir_y_q14 - o.dir_y_q14 * fl.dir_x_q14) / kOneQ14;
+    if ((cr < 0 ? -cr : cr) > kCrossDuplicateSinQ14) continue;
+    const std::int32_t d = ((fl.mean_x_q4 - o.mean_x_q4) * o.dir_y_q14 -
+                            (fl.mean_y_q4 - o.mean_y_q4) * o.dir_x_q14) /
+                           kOneQ14;
+    if ((d < 0 ? -d : d) <= kCrossDuplicateQ4) return false;
+  }
+  return true;
+}
+
 // Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
 // behind a field line, or when gaps_hidden_by_nearer) and appends the lines that keep() accepts.
 // stopped_at: nullptr for the cross scans (no such evidence there).
-template <typename Keep>
+// One function for both kinds of chain (cross: the cross scans' filter, nullptr for the scans
+// up): a template instance per kind held two copies of this code, both run every frame (2.6 KB
+// less code, fetched cold on a sequence's first frame).
 void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, LineResult& out,
-                const std::int16_t* stopped_at, std::int32_t ux, std::int32_t uy, Keep keep) {
+                const std::int16_t* stopped_at, std::int32_t ux, std::int32_t uy,
+                const CrossKeep* cross) {
+  const auto keep = [&](const FieldLine& fl) {
+    return cross == nullptr || cross_keep(*cross, out, fl);
+  };
   // Fit each long enough chain. A chain that turns a corner (two lines meeting at a small angle
   // in the image, which the join tolerance lets through) fits badly: it is split at the member
   // farthest from the chord between its ends and each part is fitted again (split-and-fit).
@@ -1410,14 +1401,16 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
         // A straight chain's residual is its points' rounding to half pixels; one that turns a
         // corner too shallow for the limits (a far T seen at a grazing angle: its bar and stem
         // 10-15 degrees apart in the image) leaves more. Split at the corner when both parts fit
-        // with at most half the residual each (LineParams::corner_residual_q4).
+        // with at most two thirds of the residual each and turn by corner_min_sin_q14 or more
+        // (LineParams::corner_residual_q4).
         const int at = corner();
         FieldLine a{}, b{};
         if (at > 0) {
-          const int a_last = at - (short_before(at) ? 0 : 1), b_first = at + (short_after(at) ? 0 : 1);
-          if (parts_long_enough(at) &&
-              fit_line(xs, ys, a_last + 1, &a) && fit_line(xs + b_first, ys + b_first, n - b_first, &b) &&
-              2 * a.residual_q4 <= fl.residual_q4 && 2 * b.residual_q4 <= fl.residual_q4) {
+          const int a_last = at - (short_before(at) ? 0 : 1);
+          const int b_first = at + (short_after(at) ? 0 : 1);
+          if (parts_long_enough(at) && fit_line(xs, ys, a_last + 1, &a) &&
+              fit_line(xs + b_first, ys + b_first, n - b_first, &b) &&
+              3 * a.residual_q4 <= 2 * fl.residual_q4 && 3 * b.residual_q4 <= 2 * fl.residual_q4) {
             // Q14 directions: the cross product (Q28) is the sine of the turn, below 2^29.
             std::int32_t turn = a.dir_x_q14 * b.dir_y_q14 - a.dir_y_q14 * b.dir_x_q14;
             if (turn < 0) turn = -turn;
@@ -1488,7 +1481,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
-      p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
+      p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
@@ -1672,10 +1665,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       const std::int32_t below_x = wk.left == total ? x : (wk.fx - wk.step_x) >> 16;
       const std::int32_t below_y = wk.left == total ? y : (wk.fy - wk.step_y) >> 16;
       const std::int32_t run_start = wk.left;
-      const Walk run_walk = wk;
       wk = r.at;
       const std::int32_t white = r.white, bright = r.bright, run = r.pixels;
-      std::int32_t last_x = r.last_x, last_y = r.last_y;
+      const std::int32_t last_x = r.last_x, last_y = r.last_y;
       const std::uint8_t beyond = r.beyond;
       LineType type;
       RunFloor floor;
@@ -1685,21 +1677,6 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
                                        &floor)) == 1 ||
            (width < 0 && crossing_has_line_width(img, luma, stride, r.green_y_q4, rays,
                                                  across, x, y, last_x, last_y, floor, p)))) {
-        type = LineType::kFieldLine;
-      } else if (std::int32_t before = 0;
-                 p.wall_dip_px > 0 && luma != nullptr && run > 2 &&
-                 (before = line_before_dip(carpet, r.green_y_q4, run_walk, p)) > 0 &&
-                 (width = run_has_line_width(
-                      cam, rays, x, y, (run_walk.fx + (before - 1) * run_walk.step_x) >> 16,
-                      (run_walk.fy + (before - 1) * run_walk.step_y) >> 16, below_x, below_y, p,
-                      &floor)) == 1) {
-        // The line's run ends before the dip; the scan goes on from the dip's first pixel.
-        last_x = (run_walk.fx + (before - 1) * run_walk.step_x) >> 16;
-        last_y = (run_walk.fy + (before - 1) * run_walk.step_y) >> 16;
-        wk = run_walk;
-        wk.fx += before * wk.step_x;
-        wk.fy += before * wk.step_y;
-        wk.left -= before;
         type = LineType::kFieldLine;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
@@ -1736,7 +1713,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
   // Chain edge points of neighbouring scan lines that continue a straight line, and fit them.
   Chains ch;
   chain_edges(out, 0, out.edge_count, ux, uy, p.scan_spacing_px, p, ch);
-  fit_chains(ch, cam, p, out, stopped_at, ux, uy, [](const FieldLine&) { return true; });
+  fit_chains(ch, cam, p, out, stopped_at, ux, uy, nullptr);
 
   // Cross scans (LineParams::cross_scan_spacing_px): along the horizon, offset along the scan
   // direction up, each clipped to the image as the scan lines up are; labels only.
@@ -1824,25 +1801,8 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     // Cross scans lie further apart than the scans up, and a steep line spans few rows.
     LineParams pc = p;
     pc.min_line_points = p.min_cross_line_points;
-    fit_chains(ch, cam, pc, out, nullptr, ux, uy, [&](const FieldLine& fl) {
-      // Steeper than 45 degrees in the image: nearer the scan direction up than the horizon.
-      // Q14 unit vectors: the products below 2^28.
-      const std::int32_t along_up = (fl.dir_x_q14 * ux + fl.dir_y_q14 * uy) / kOneQ14;
-      const std::int32_t along_h = (fl.dir_x_q14 * hx + fl.dir_y_q14 * hy) / kOneQ14;
-      if ((along_up < 0 ? -along_up : along_up) < (along_h < 0 ? -along_h : along_h)) return false;
-      // Not a line the scans up found already: within kCrossDuplicateSinQ14 of its direction and
-      // kCrossDuplicateQ4 of it (Q4 image coordinates below 2^13: products below 2^27).
-      for (std::int32_t i = 0; i < up_lines; ++i) {
-        const FieldLine& o = out.lines[i];
-        const std::int32_t cr = (o.dir_x_q14 * fl.dir_y_q14 - o.dir_y_q14 * fl.dir_x_q14) / kOneQ14;
-        if ((cr < 0 ? -cr : cr) > kCrossDuplicateSinQ14) continue;
-        const std::int32_t d = ((fl.mean_x_q4 - o.mean_x_q4) * o.dir_y_q14 -
-                                (fl.mean_y_q4 - o.mean_y_q4) * o.dir_x_q14) /
-                               kOneQ14;
-        if ((d < 0 ? -d : d) <= kCrossDuplicateQ4) return false;
-      }
-      return true;
-    });
+    const CrossKeep cross_filter{ux, uy, hx, hy, up_lines};
+    fit_chains(ch, cam, pc, out, nullptr, ux, uy, &cross_filter);
   }
 
   // Intersections of pairs at a large enough angle, inside the image plus a margin.

@@ -93,10 +93,6 @@ inline constexpr std::int32_t kMaxLineWidthFactor = 8;
 // products (Q4 x Q14) in range.
 inline constexpr std::int32_t kMaxIntersectionReachPx = 4096;
 
-// Largest wall_dip_px: a far line and the blurred carpet before the wall span a few pixels; the
-// search reads that many pixels of every run that is no field line, so its cost grows with it.
-inline constexpr std::int32_t kMaxWallDipPx = 64;
-
 enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
 struct LineParams {
@@ -180,11 +176,6 @@ struct LineParams {
   std::int32_t min_line_contrast_y = 16;
   std::int32_t min_line_contrast_pct = 40;
   std::int32_t min_border_white_px = 4;
-  // A run that is no field line (the border, or too wide) whose first wall_dip_px pixels show a
-  // luminance dip (a rise, a fall by min_line_contrast_y, a rise by as much) is a far line just
-  // in front of the wall with the blurred carpet between them: its part before the dip is tested
-  // as a field line, and the scan goes on from the dip. 0: off. Only with the frame's Y band.
-  std::int32_t wall_dip_px = 20;
   std::int32_t join_tolerance_q4 = 3 * 16;
   // A chain of one point fixes no direction: the next joins it when it rises at most this many
   // pixels per scan spacing along the scan (plus the join tolerance). 1 (45 degrees; was 3):
@@ -209,12 +200,17 @@ struct LineParams {
   // standing unchanged, no false positive (docs/evaluation.md, "Lines, session 5"; the choice of
   // end, session 7: +1 standing).
   std::int32_t end_bend_q4 = 8;
-  // A bent chain (end_bend_q4) long enough for two fitted lines is split at its corner, as a
-  // chain that fits badly is, instead of losing its last two points: at a junction at a small
-  // angle in the image both arms are lines, and the cut left the chain running on past the corner.
+  // A bent chain (end_bend_q4) whose two parts at its corner (the member farthest from the chord)
+  // are both long enough to be fitted is split there, as a chain that fits badly is, instead of
+  // losing its last two points: at a junction at a small angle in the image both arms are lines,
+  // and the cut left the chain running on past the corner. Lab seeds 1-12, with
+  // corner_residual_q4: standing +1 piece, walking +2 (docs/evaluation.md, "Lines, session 8").
   bool bend_split = true;
-  // A chain that fits with at least this residual (Q4, 0: off) and is long enough for two lines
-  // is split at its corner when both parts fit with at most half its residual each.
+  // A chain that fits within the limits but with at least this residual (Q4; 0: off) and is long
+  // enough for two lines is split at its corner when both parts fit with at most two thirds of its
+  // residual each and turn by at least corner_min_sin_q14 (a staircase of a straight line drawn
+  // on whole rows halves its residual in parts too, but does not turn). 0.25 px: lab seeds 1-12
+  // standing +3 pieces, walking +3, no false positive (docs/evaluation.md, "Lines, session 8").
   std::int32_t corner_residual_q4 = 4;
   std::int32_t corner_min_sin_q14 = 1429;  // sine of 5 degrees
   // A chain's first or last point that lies beyond a scan line without a point of the chain
