@@ -233,6 +233,7 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_EDGES_AFTER_BEHIND")) p.lines.max_edges_after_behind = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_END_BEND_Q4")) p.lines.end_bend_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_BEND_SPLIT")) p.lines.bend_split = std::atoi(e) != 0;
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_WALL_DIP")) p.lines.wall_dip_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CORNER_RES_Q4")) p.lines.corner_residual_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CORNER_SIN")) p.lines.corner_min_sin_q14 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_GAP_ENDS")) p.lines.drop_gap_ends = std::atoi(e) != 0;

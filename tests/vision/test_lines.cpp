@@ -370,6 +370,80 @@ TEST(Lines, AThinLineLabelledGreenIsFoundByItsLuminance) {
   EXPECT_EQ(detect_lines(*img, &yuv, cam, hz, bad, *out), LineStatus::kBadParams);
 }
 
+TEST(Lines, AFarLineJustBeforeTheWallIsFoundAtTheLuminanceDip) {
+  // A far line two rows below the wall's base (rows 83-84), the carpet between them (rows 81-82)
+  // blurred brighter than the carpet, the base itself (row 80) brighter still: every pixel from
+  // the line to the wall counts as paint, so the scan's run goes on into the wall and is the
+  // border. Only the Y band's dip between the line and the wall tells them apart
+  // (LineParams::wall_dip_px).
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(80);  // the wall on rows 68-79, carpet from row 80
+  std::vector<std::uint8_t> luma(208 * 160, 48);
+  const auto paint_rows = [&](std::initializer_list<std::pair<int, int>> rows) {
+    std::fill(luma.begin(), luma.end(), std::uint8_t{48});
+    for (int y = 0; y < 80; ++y)
+      for (int x = 0; x < 208; ++x) luma[y * 208 + x] = 140;
+    for (const auto& [y, v] : rows)
+      for (int x = 0; x < 208; ++x) luma[y * 208 + x] = static_cast<std::uint8_t>(v);
+  };
+  YCbCrFrame yuv{luma.data(), luma.data(), luma.data(), 208, 160, 208, false};
+  auto out = std::make_unique<LineResult>();
+  const auto field_lines = [&]() {
+    std::vector<const FieldLine*> v;
+    for (int k = 0; k < out->line_count; ++k)
+      if (out->lines[k].type == LineType::kFieldLine) v.push_back(&out->lines[k]);
+    return v;
+  };
+  // Carpet 48; its brighter limit is 48 x 1.4 = 67: 68 and 70 count as paint. The line peaks at
+  // 90, the gap falls to 68 (22 below), the base rises to 86 (18 above it).
+  paint_rows({{80, 86}, {81, 70}, {82, 68}, {83, 88}, {84, 90}});
+  // Off by default (its cost on a walking robot's cold first frame, docs/evaluation.md).
+  ASSERT_EQ(LineParams{}.wall_dip_px, 0);
+  LineParams p;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  ASSERT_GE(out->line_count, 1);  // the border, from the line's first row
+  LineParams dip;
+  dip.wall_dip_px = 20;
+  LineStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = detect_lines(*img, &yuv, cam, hz, dip, *out));
+  ASSERT_EQ(st, LineStatus::kOk);
+  auto lines = field_lines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NEAR(lines[0]->mean_y_q4 / 16.0, 84.0, 0.5);  // the middle of rows 83-84
+  EXPECT_GE(lines[0]->points, 40);
+  // The wall beyond the line ends each scan line, as the border does: no border is found above
+  // the line (its pixels were the line's run).
+  for (int k = 0; k < out->line_count; ++k) EXPECT_EQ(out->lines[k].type, LineType::kFieldLine);
+  // The wall's base alone rises without a fall: the border only.
+  paint_rows({{80, 86}, {81, 70}});
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, dip, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  EXPECT_GE(out->line_count, 1);
+  // A fall of less than min_line_contrast_y (16) is no gap: the line's 90 over a gap of 78.
+  paint_rows({{80, 86}, {81, 80}, {82, 78}, {83, 88}, {84, 90}});
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, dip, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  // Nor is a fall with no rise after it within wall_dip_px: over 4 px (rows 84-81) the search
+  // ends in the gap; over 5 it reaches the base.
+  paint_rows({{80, 86}, {81, 70}, {82, 68}, {83, 88}, {84, 90}});
+  p.wall_dip_px = 4;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  p.wall_dip_px = 5;
+  ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(field_lines().size(), 1u);
+  // Labels only: no Y band, no dip.
+  paint_rows({{80, 86}, {81, 70}, {82, 68}, {83, 88}, {84, 90}});
+  ASSERT_EQ(detect_lines(*img, nullptr, cam, hz, dip, *out), LineStatus::kOk);
+  EXPECT_TRUE(field_lines().empty());
+  for (const std::int32_t bad : {-1, kMaxWallDipPx + 1}) {
+    p.wall_dip_px = bad;
+    EXPECT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kBadParams) << bad;
+  }
+}
+
 TEST(Lines, AChainAroundACornerIsSplitIntoTwoLines) {
   // Two lines meeting at about 30 degrees: the scan lines' edge points chain around the corner
   // (the join tolerance allows it), the fit of the whole chain is poor, and the split at the
@@ -1411,12 +1485,16 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
   struct Setting {
     const char* key;
     bool luma;
-    std::int32_t edges, min_green, contrast_y, contrast_pct;
+    std::int32_t edges, min_green, contrast_y, contrast_pct, wall_dip;
   };
-  const Setting settings[] = {{"scan_default", true, 1, 2, 16, 40},
-                              {"scan_edges4", true, 4, 2, 16, 40},
-                              {"scan_loose", true, 2, 1, 1, 0},
-                              {"scan_labels_only", false, 2, 2, 16, 40}};
+  // The first four as recorded with the general loops, before the wall dip (its search reads
+  // the Y band along the scan line by the same steps whatever the walk; the fifth pins it on
+  // every target).
+  const Setting settings[] = {{"scan_default", true, 1, 2, 16, 40, 0},
+                              {"scan_edges4", true, 4, 2, 16, 40, 0},
+                              {"scan_loose", true, 2, 1, 1, 0, 0},
+                              {"scan_labels_only", false, 2, 2, 16, 40, 0},
+                              {"scan_wall_dip", true, 2, 2, 16, 40, 20}};
   auto out = std::make_unique<LineResult>();
   Golden g("vision_lines_scan");
   std::int32_t field_edges = 0, border_edges = 0, cross_edges = 0;
@@ -1430,6 +1508,7 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
     p.min_green_px = st.min_green;
     p.min_line_contrast_y = st.contrast_y;
     p.min_line_contrast_pct = st.contrast_pct;
+    p.wall_dip_px = st.wall_dip;
     Digest d;
     for (const std::int32_t tilt_urad : {-300000, -120000}) {
       for (const std::int32_t roll_urad : rolls_urad) {

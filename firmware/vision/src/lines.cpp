@@ -590,6 +590,92 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
   return true;
 }
 
+// A far line just in front of the wall (LineParams::wall_dip_px): the carpet between them is a
+// pixel or two, blurred brighter than the carpet, so the scan's run goes on from the line into
+// the wall's base and is typed the border (or, without white, is no edge). The Y band still shows
+// the gap: Y rises to the line's peak, falls by min_line_contrast_y or more within kWallDipFallPx
+// pixels of start (the run's first pixel), and rises again by as much towards the wall within
+// wall_dip_px. On a dip whose part before the fall holds a white pixel or one brighter than the
+// carpet's level g_q4 by the contrast (a line's paint), returns the number of pixels before the
+// fall (the line's run), and 0 otherwise. The wall's base seen without a line before it rises
+// without a fall, and its search ends after kWallDipFallPx pixels: Y alone is read until a dip is
+// found. start.left > 0.
+__attribute__((noinline)) std::int32_t line_before_dip(const CarpetTest& ct, std::int32_t g_q4,
+                                                       const Walk& start,
+                                                       const LineParams& p) {
+  const LabelImage& img = *ct.img;
+  const std::int32_t n = start.left < p.wall_dip_px ? start.left : p.wall_dip_px;
+  const std::int32_t n_fall = n < kWallDipFallPx ? n : kWallDipFallPx;
+  const std::int32_t contrast = p.min_line_contrast_y;
+  const std::int32_t sx = start.step_x, sy = start.step_y;
+  std::int32_t fx = start.fx, fy = start.fy;
+  // The Y of the walk's next pixel, and the walk one pixel on; -1 on the last row's tag bytes,
+  // which carry no luminance (no dip is measured across them).
+  const auto next_luma = [&] {
+    const std::int32_t x = fx >> 16, y = fy >> 16;
+    fx += sx;
+    fy += sy;
+    if (y == img.height - 1 && x < ct.tag_end) return -1;
+    return static_cast<std::int32_t>(ct.luma[y * ct.stride + x]);
+  };
+  // The fall: a pixel at least the contrast below the highest before it.
+  std::int32_t peak = next_luma(), i = 1, low;
+  if (peak < 0) return 0;
+  for (;; ++i) {
+    if (i >= n_fall) return 0;
+    low = next_luma();
+    if (low < 0) return 0;
+    if (low <= peak - contrast) break;
+    if (low > peak) peak = low;
+  }
+  // The rise beyond the gap's lowest Y (so far the fall's pixel).
+  const std::int32_t fall_at = i++;
+  for (;; ++i) {
+    if (i >= n) return 0;
+    const std::int32_t yv = next_luma();
+    if (yv < 0) return 0;
+    if (yv < low) {
+      low = yv;
+    } else if (yv >= low + contrast) {
+      break;
+    }
+  }
+  // The line's paint before the fall.
+  fx = start.fx;
+  fy = start.fy;
+  for (std::int32_t k = 0; k < fall_at; ++k, fx += sx, fy += sy) {
+    const std::int32_t x = fx >> 16, y = fy >> 16;
+    if (img.px[y][x] == kWhite ||
+        brighter(ct.luma[y * ct.stride + x] * 16, g_q4, ct.contrast_q4, ct.contrast_pct))
+      return fall_at;
+  }
+  return 0;
+}
+
+// The wall dip's test of a run that is no field line (LineParams::wall_dip_px): when its Y dips
+// and the part before the fall has a line's width on the floor, *r's last pixel becomes the
+// part's last and true is returned. Out of line, so that the scan loop's code and registers stay
+// as they are without the rule. (x, y): the run's first pixel; (bx, by): the pixel before it.
+__attribute__((noinline)) bool line_at_wall_dip(const CarpetTest& ct, const CameraFrame& cam,
+                                                const RayPlane& rp, std::int32_t x,
+                                                std::int32_t y, std::int32_t bx, std::int32_t by,
+                                                const LineParams& p, ScanRun& r,
+                                                RunFloor* floor) {
+  // The walk at the run's first pixel: r.at is r.pixels steps beyond it.
+  Walk start = r.at;
+  start.fx -= r.pixels * start.step_x;
+  start.fy -= r.pixels * start.step_y;
+  start.left += r.pixels;
+  const std::int32_t before = line_before_dip(ct, r.green_y_q4, start, p);
+  if (before == 0) return false;
+  const std::int32_t lx = (start.fx + (before - 1) * start.step_x) >> 16;
+  const std::int32_t ly = (start.fy + (before - 1) * start.step_y) >> 16;
+  if (run_has_line_width(cam, rp, x, y, lx, ly, bx, by, p, floor) != 1) return false;
+  r.last_x = lx;
+  r.last_y = ly;
+  return true;
+}
+
 // seek_general walks carpet from the walk's position until a run can start: a white or unknown
 // pixel after at least min_green carpet pixels, or a carpet-labelled pixel brighter than the
 // carpet's running level. Returns false when the walk reaches stop_left first; otherwise the walk
@@ -1481,7 +1567,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_white_px < 0 ||
       p.min_line_contrast_y < 1 || p.min_line_contrast_y > 255 || p.min_line_contrast_pct < 0 ||
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
-      p.corner_residual_q4 < 0 ||
+      p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
@@ -1672,12 +1758,19 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       LineType type;
       RunFloor floor;
       int width = 0;
+      bool at_wall = false;
       if (beyond == kGreen && run <= p.max_line_width_px && bright >= p.min_line_white_px &&
           ((width = run_has_line_width(cam, rays, x, y, last_x, last_y, below_x, below_y, p,
                                        &floor)) == 1 ||
            (width < 0 && crossing_has_line_width(img, luma, stride, r.green_y_q4, rays,
                                                  across, x, y, last_x, last_y, floor, p)))) {
         type = LineType::kFieldLine;
+      } else if (p.wall_dip_px > 0 && luma != nullptr && run > 2 &&
+                 line_at_wall_dip(carpet, cam, rays, x, y, below_x, below_y, p, r, &floor)) {
+        // The line's run ends before the dip (r's last pixel moved there); the wall beyond it
+        // ends the scan line (as the border would), so no walk goes on from here.
+        type = LineType::kFieldLine;
+        at_wall = true;
       } else if (white >= p.min_border_white_px) {
         // White with no green beyond, or far wider on the floor than a painted line (the base of
         // a wall seen with the floor behind or the carpet beyond its top): the border.
@@ -1690,8 +1783,9 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       // blurred far line's first pixel can miss by several pixels); a border's is where the
       // floor ends.
       const bool mid = type == LineType::kFieldLine;
-      const std::int32_t ex = mid ? (x + last_x) * 8 + 8 : x * 16 + 8;
-      const std::int32_t ey = mid ? (y + last_y) * 8 + 8 : y * 16 + 8;
+      // r's last pixel: the run's, or the line's before a wall dip.
+      const std::int32_t ex = mid ? (x + (at_wall ? r.last_x : last_x)) * 8 + 8 : x * 16 + 8;
+      const std::int32_t ey = mid ? (y + (at_wall ? r.last_y : last_y)) * 8 + 8 : y * 16 + 8;
       const std::int32_t stored = out.edge_count;
       if (!push_edge(ex, ey, type)) break;
       if (accepted > 0 && type == LineType::kFieldLine && out.edge_count > stored &&
@@ -1700,7 +1794,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       // The paper's rule (III-B, max_edges_per_scan 1): the first edge ends the scan line. With
       // more, a field line lets the scan go on from the carpet beyond it (the walk stands on its
       // first pixel, so the next run needs min_green_px of carpet first); the border ends it.
-      if (type == LineType::kBorder) break;
+      if (type == LineType::kBorder || at_wall) break;
       if (++accepted >= edges_here) {
         if (out.edge_count > stored) stopped_at[scan] = static_cast<std::int16_t>(stored);
         break;

@@ -93,6 +93,16 @@ inline constexpr std::int32_t kMaxLineWidthFactor = 8;
 // products (Q4 x Q14) in range.
 inline constexpr std::int32_t kMaxIntersectionReachPx = 4096;
 
+// Largest wall_dip_px: a far line and the blurred carpet before the wall span a few pixels; the
+// search reads that many pixels of a run whose Y falls early (kWallDipFallPx), so its cost grows
+// with it.
+inline constexpr std::int32_t kMaxWallDipPx = 64;
+// The dip's fall must come within this many pixels of the run's first: a far line just before
+// the wall is 1-3 px wide in the image, and its blur 1-2 px more. The search of a run whose Y
+// has not fallen by then (the wall's base alone, a bright wall) ends there, so every wall costs
+// at most this many pixels.
+inline constexpr std::int32_t kWallDipFallPx = 6;
+
 enum class LineType : std::uint8_t { kFieldLine = 0, kBorder = 1 };
 
 struct LineParams {
@@ -176,6 +186,14 @@ struct LineParams {
   std::int32_t min_line_contrast_y = 16;
   std::int32_t min_line_contrast_pct = 40;
   std::int32_t min_border_white_px = 4;
+  // A run that is no field line (the border, or too wide) whose Y shows a dip (a rise, a fall by
+  // min_line_contrast_y within kWallDipFallPx pixels of its start, then a rise by as much within
+  // wall_dip_px) is a far line just in front of the wall with the blurred carpet between them:
+  // its part before the fall is tested as a field line, and the scan goes on from the fall.
+  // 0: off. Only with the frame's Y band. 20 px: lab seeds 1-12 standing +10 pieces (96.9 %),
+  // walking -1, no false positive; off by default because it puts a walking robot's cold first
+  // frame at 3.04 ms high, over the 3 ms budget gate (docs/evaluation.md, "Lines, session 9").
+  std::int32_t wall_dip_px = 0;
   std::int32_t join_tolerance_q4 = 3 * 16;
   // A chain of one point fixes no direction: the next joins it when it rises at most this many
   // pixels per scan spacing along the scan (plus the join tolerance). 1 (45 degrees; was 3):
