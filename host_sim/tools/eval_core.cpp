@@ -243,6 +243,8 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_HIDDEN_GAPS")) p.lines.hidden_gap_chains = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_REACH")) p.lines.further_reach_px = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_WALK_WALL_DIP")) p.walking_lines.wall_dip_px = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_WALK_REACH")) p.walking_lines.further_reach_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_OFFSET_Q4")) p.lines.max_point_offset_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_RESIDUAL_Q4")) p.lines.max_residual_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_MIN_POINTS")) p.lines.min_line_points = std::atoi(e);
@@ -314,8 +316,15 @@ v::CameraPose pose_of(const GroundTruth& t) {
 v::FrameStatus run_pipeline(const SimFrame& f, const v::DefaultCube& cube,
                             const v::VisionParams& p, v::VisionWorkspace& ws,
                             v::FrameResult& out) {
+  // The simulated robot knows whether it walks, as the robot's VisionConsumer does.
+  if (p.walking == f.walking)
+    return v::process_frame(f.openr.data(), f.openr.size(), hal::openr::kDataTypeYCrCbHpf,
+                            hal::openr::kWidth, hal::openr::kHeight, pose_of(f.truth), cube, p,
+                            ws, out);
+  v::VisionParams q = p;
+  q.walking = f.walking;
   return v::process_frame(f.openr.data(), f.openr.size(), hal::openr::kDataTypeYCrCbHpf,
-                          hal::openr::kWidth, hal::openr::kHeight, pose_of(f.truth), cube, p, ws,
+                          hal::openr::kWidth, hal::openr::kHeight, pose_of(f.truth), cube, q, ws,
                           out);
 }
 

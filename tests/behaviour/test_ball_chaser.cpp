@@ -51,6 +51,8 @@ TEST(BallChaser, TracksTheBallItSees) {
   EXPECT_LT(c.walk.turn_mrad_s, 0);
   EXPECT_EQ(chaser->frames_with_ball(), 1u);
   EXPECT_EQ(chaser->vision().attitude_rejected(), 0u);
+  // It walks (turns) now: the next frame is a walking robot's (VisionParams::walking).
+  EXPECT_TRUE(chaser->vision().walking());
 }
 
 TEST(BallChaser, SearchesWhenItSeesNoBall) {
@@ -70,9 +72,12 @@ TEST(BallChaser, SearchesWhenItSeesNoBall) {
       turned = true;
       EXPECT_EQ(std::abs(c.walk.turn_mrad_s), kSearchTurnMradS);
       EXPECT_EQ(c.walk.forward_mm_s, 0);
+      EXPECT_TRUE(chaser->vision().walking());
     } else {
       ASSERT_EQ(phase, ChasePhase::kSearchHead);
       EXPECT_EQ(c.walk.turn_mrad_s, 0);
+      // Standing while the head sweeps: the next frame is a standing robot's.
+      EXPECT_EQ(chaser->vision().walking(), c.walk.forward_mm_s != 0 || c.walk.left_mm_s != 0);
       EXPECT_LE(std::abs(c.head.pan_urad - last_pan), kSweepStepUrad + 1);
       swept_back |= c.head.pan_urad < last_pan;
     }

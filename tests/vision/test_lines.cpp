@@ -398,9 +398,10 @@ TEST(Lines, AFarLineJustBeforeTheWallIsFoundAtTheLuminanceDip) {
   // Carpet 48; its brighter limit is 48 x 1.4 = 67: 68 and 70 count as paint. The line peaks at
   // 90, the gap falls to 68 (22 below), the base rises to 86 (18 above it).
   paint_rows({{80, 86}, {81, 70}, {82, 68}, {83, 88}, {84, 90}});
-  // Off by default (its cost on a walking robot's cold first frame, docs/evaluation.md).
-  ASSERT_EQ(LineParams{}.wall_dip_px, 0);
+  // On by default (a standing robot's frames; VisionParams::walking turns it off).
+  ASSERT_EQ(LineParams{}.wall_dip_px, 20);
   LineParams p;
+  p.wall_dip_px = 0;
   ASSERT_EQ(detect_lines(*img, &yuv, cam, hz, p, *out), LineStatus::kOk);
   EXPECT_TRUE(field_lines().empty());
   ASSERT_GE(out->line_count, 1);  // the border, from the line's first row
@@ -1509,6 +1510,9 @@ TEST(Lines, ScanIsBitExactAtEveryRoll) {
     p.min_line_contrast_y = st.contrast_y;
     p.min_line_contrast_pct = st.contrast_pct;
     p.wall_dip_px = st.wall_dip;
+    // As recorded: the search past a field line reaches 64 px (the walking robot's reach; the
+    // standing default, to the horizon, walks the same loops further).
+    p.further_reach_px = 64;
     Digest d;
     for (const std::int32_t tilt_urad : {-300000, -120000}) {
       for (const std::int32_t roll_urad : rolls_urad) {

@@ -159,6 +159,58 @@ TEST_F(VisionFrame, BadFramesAreRejectedWithAnEmptyResult) {
   EXPECT_EQ(run(bytes.data(), 6u * 104 * 80, 24, 104, 80, params), FrameStatus::kOk);
 }
 
+TEST_F(VisionFrame, AWalkingRobotsFramesTakeTheWalkingLineParams) {
+  // frame_line_params: the standing parameters as they are, or with walking_lines in place.
+  VisionParams params;
+  params.lines.wall_dip_px = 12;
+  params.lines.further_reach_px = 0;
+  params.walking_lines.wall_dip_px = 3;
+  params.walking_lines.further_reach_px = 40;
+  LineParams lp = frame_line_params(params);
+  EXPECT_EQ(lp.wall_dip_px, 12);
+  EXPECT_EQ(lp.further_reach_px, 0);
+  params.walking = true;
+  lp = frame_line_params(params);
+  EXPECT_EQ(lp.wall_dip_px, 3);
+  EXPECT_EQ(lp.further_reach_px, 40);
+  EXPECT_EQ(lp.scan_spacing_px, params.lines.scan_spacing_px);  // the rest as it is
+  // process_frame on a walking robot's frame: the lines of the standing path with those values.
+  host::SceneSpec spec;
+  spec.seed = 7;
+  std::vector<std::uint8_t> truth;
+  const auto bytes = host::to_openr_frame(host::synthetic_scene(spec, &truth));
+  auto ws = std::make_unique<VisionWorkspace>();
+  auto walk = std::make_unique<FrameResult>();
+  auto stand = std::make_unique<FrameResult>();
+  VisionParams walking;  // the defaults
+  walking.walking = true;
+  FrameStatus st;
+  AIBO_EXPECT_NO_ALLOC(st = process_frame(bytes.data(), bytes.size(), 24, 208, 160, kPose, *cube_,
+                                          walking, *ws, *walk));
+  ASSERT_EQ(st, FrameStatus::kOk);
+  VisionParams as_standing;
+  as_standing.lines.wall_dip_px = as_standing.walking_lines.wall_dip_px;
+  as_standing.lines.further_reach_px = as_standing.walking_lines.further_reach_px;
+  ASSERT_EQ(process_frame(bytes.data(), bytes.size(), 24, 208, 160, kPose, *cube_, as_standing, *ws,
+                          *stand),
+            FrameStatus::kOk);
+  ASSERT_EQ(walk->lines.edge_count, stand->lines.edge_count);
+  ASSERT_EQ(walk->lines.line_count, stand->lines.line_count);
+  for (int i = 0; i < walk->lines.edge_count; ++i) {
+    EXPECT_EQ(walk->lines.edges[i].x_q4, stand->lines.edges[i].x_q4) << i;
+    EXPECT_EQ(walk->lines.edges[i].y_q4, stand->lines.edges[i].y_q4) << i;
+  }
+  // The walking values are checked as the standing ones are, and only on a walking frame.
+  walking.walking_lines.wall_dip_px = -1;
+  EXPECT_EQ(process_frame(bytes.data(), bytes.size(), 24, 208, 160, kPose, *cube_, walking, *ws,
+                          *walk),
+            FrameStatus::kBadParams);
+  walking.walking = false;
+  EXPECT_EQ(process_frame(bytes.data(), bytes.size(), 24, 208, 160, kPose, *cube_, walking, *ws,
+                          *walk),
+            FrameStatus::kOk);
+}
+
 TEST_F(VisionFrame, OverflowingPoolsAreFlaggedAndTheResultStaysValid) {
   // Every pixel a different colour from its neighbours: a pathological frame.
   host::HostImage img;

@@ -71,6 +71,9 @@ MotionCommand BallChaser::on_frame(const hal::FrameView& frame, const hal::Frame
   c.head.nod_urad = kNodUrad;
   static_cast<void>(hal::clamp_head_angles(c.head, &target_));
   c.head = target_;
+  // The next frame is taken during this command: a walking robot's frame while it walks.
+  vision_.set_walking(c.walk.forward_mm_s != 0 || c.walk.left_mm_s != 0 ||
+                      c.walk.turn_mrad_s != 0);
   return c;
 }
 

@@ -843,14 +843,16 @@ inline bool scan_rows(const CarpetTest& ct, Walk& io, std::int32_t stop_left, Sc
         found = l == kWhite || l == kUnknown;
         break;
       }
-      // brighter(), with d reused by the level's update: 4 g + d = 3 g + Y >= 0. Carpet is
-      // rarely brighter by the contrast: the expectation keeps the products off the common path.
+      // brighter(), with d reused by the level's update: (3 g + Y) >> 2 = (4 g + d) >> 2, which
+      // is g + (d >> 2) exactly (4 g is a multiple of 4; >> floors): two instructions, not three.
+      // Carpet is rarely brighter by the contrast: the expectation keeps the products off the
+      // common path.
       const std::int32_t d = luma_q4() - g_q4;
       if (__builtin_expect(d >= contrast_q4, 0) && d * 100 >= g_q4 * contrast_pct) {
         found = true;
         break;
       }
-      g_q4 = (4 * g_q4 + d) >> 2;
+      g_q4 += d >> 2;
       if (__builtin_expect(row == stop, 0)) return not_found();
       step();
     }

@@ -22,6 +22,19 @@ void clear_result(FrameResult& out) {
   out.lines.lines_truncated = false;
 }
 
+}  // namespace
+
+LineParams frame_line_params(const VisionParams& params) {
+  LineParams p = params.lines;
+  if (params.walking) {
+    p.wall_dip_px = params.walking_lines.wall_dip_px;
+    p.further_reach_px = params.walking_lines.further_reach_px;
+  }
+  return p;
+}
+
+namespace {
+
 FrameStatus run_pipeline(const YCbCrFrame& f, const CameraPose& pose, const DefaultCube& cube,
                          const VisionParams& params, VisionWorkspace& ws, FrameResult& out) {
   if (params.merge_gap_px < 0 || params.merge_gap_px > kMaxMergeGapPx || params.camera.fx_q4 <= 0 ||
@@ -46,7 +59,12 @@ FrameStatus run_pipeline(const YCbCrFrame& f, const CameraPose& pose, const Defa
 
   recognise_objects(ws.regions, width, height, cam, out.horizon, params.objects, out.objects,
                     &ws.labels);
-  if (detect_lines(ws.labels, &f, cam, out.horizon, params.lines, out.lines) != LineStatus::kOk) {
+  // A standing robot's frames take params.lines as they are (no copy).
+  const LineStatus ls =
+      params.walking
+          ? detect_lines(ws.labels, &f, cam, out.horizon, frame_line_params(params), out.lines)
+          : detect_lines(ws.labels, &f, cam, out.horizon, params.lines, out.lines);
+  if (ls != LineStatus::kOk) {
     clear_result(out);
     out.status = FrameStatus::kBadParams;
     return out.status;

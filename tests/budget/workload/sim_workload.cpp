@@ -5,7 +5,10 @@
 //
 //   sim_workload --scenario <lab|corridor-plain|...> --motion <standing|walking> [--frames <n>]
 //                [--seed <s>] [--record <file>]
-//   sim_workload --replay <file>
+//   sim_workload [--motion <standing|walking>] --replay <file>
+//
+// The motion (standing unless given) also marks the frames as a walking robot's or not
+// (VisionParams::walking), as the robot's consumer does; RunBudget.cmake passes it with --replay.
 //
 // --record renders the sequence and trains the cube, writes both to <file> (this binary's own
 // byte order: the file is read back by the same build) and stops; --replay runs the pipeline on a
@@ -100,7 +103,10 @@ int main(int argc, char** argv) {
   }
 
   // As the simulated robot's firmware (firmware/behaviour/vision_consumer.cpp, robot_config.h).
-  const vision::VisionParams params = bt::sim_vision_params();
+  // The walking sequences' frames are taken during the walk (VisionParams::walking), as the
+  // consumer marks them on the robot.
+  vision::VisionParams params = bt::sim_vision_params();
+  params.walking = motion == "walking";
 
   int errors = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {

@@ -37,6 +37,10 @@ class VisionConsumer {
 
   // A map loaded later (the robot reads it from the memory stick at its first frame).
   void set_cube(const vision::DefaultCube* cube) { cube_ = cube; }
+  // Whether the frames that follow are taken while the robot walks (VisionParams::walking: the
+  // line detector's walking rules): the behaviour sets it from the motion it commands.
+  void set_walking(bool walking) { params_.walking = walking; }
+  bool walking() const { return params_.walking; }
 
   vision::FrameStatus process(const hal::FrameView& frame, const hal::FrameStamp& stamp,
                               const hal::SensorSnapshot& sensors);

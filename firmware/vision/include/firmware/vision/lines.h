@@ -136,11 +136,12 @@ struct LineParams {
   // (docs/evaluation.md, "Lines, session 7").
   std::int32_t max_edges_after_behind = 3;
   // Past a field line, the search for the next edge ends this many pixels beyond it (0: at the
-  // horizon). The lines behind the nearest one lie close behind it in the image (a T's bar, the
-  // other side of a box or circle); beyond 48 px the lab evaluation found no more (docs/
-  // evaluation.md, "Lines, session 4"), and the walk over the far carpet is what the further edge
-  // costs.
-  std::int32_t further_reach_px = 64;
+  // horizon). The lines behind the nearest one mostly lie close behind it in the image (a T's
+  // bar, the other side of a box or circle); a standing robot also sees far lines more than 64 px
+  // behind a near one: to the horizon, lab seeds 1-12 standing +5 pieces, no false positive. A
+  // walking robot's frames use 64 (VisionParams::walking: motion blur smears a corner's paint
+  // into a short line beyond it; docs/evaluation.md, "Lines, session 9").
+  std::int32_t further_reach_px = 0;
   // Edge points a chain made only of edges behind a field line needs to be fitted (the others need
   // min_line_points): only every further_scan_every-th scan line looks behind, and a line behind
   // is partly hidden by the nearer one, so it yields about half the points. 3 gained 0..+9.8 points
@@ -190,10 +191,11 @@ struct LineParams {
   // min_line_contrast_y within kWallDipFallPx pixels of its start, then a rise by as much within
   // wall_dip_px) is a far line just in front of the wall with the blurred carpet between them:
   // its part before the fall is tested as a field line, and the scan goes on from the fall.
-  // 0: off. Only with the frame's Y band. 20 px: lab seeds 1-12 standing +10 pieces (96.9 %),
-  // walking -1, no false positive; off by default because it puts a walking robot's cold first
-  // frame at 3.04 ms high, over the 3 ms budget gate (docs/evaluation.md, "Lines, session 9").
-  std::int32_t wall_dip_px = 0;
+  // 0: off. Only with the frame's Y band. 20 px: lab seeds 1-12 standing +10 pieces, no false
+  // positive. Off on a walking robot's frames (VisionParams::walking): motion blur smears the gap
+  // away (walking -1 piece), and its cost would put lab walking's cold first frame at 3.04 ms
+  // high, over the 3 ms budget gate (docs/evaluation.md, "Lines, session 9").
+  std::int32_t wall_dip_px = 20;
   std::int32_t join_tolerance_q4 = 3 * 16;
   // A chain of one point fixes no direction: the next joins it when it rises at most this many
   // pixels per scan spacing along the scan (plus the join tolerance). 1 (45 degrees; was 3):

@@ -23,13 +23,34 @@
 
 namespace aibo::vision {
 
+// What changes in the line detector on a walking robot's frames (VisionParams::walking). The
+// walk's motion blurs a frame by a few pixels: the one or two pixels of carpet between a far line
+// and the wall are smeared away, so the wall dip finds nothing there (lab seeds 1-12 walking: -1
+// piece) and only costs time; and a corner's paint smeared past the corner looks like a short
+// line far behind a near one (the reach to the horizon's one walking false positive: seed 8,
+// frame 51). Lab seeds 1-12 pooled: standing 97.5 % of the line pieces (885/908) with the
+// standing rules, walking 98.4 % (1069/1086) with these, no false positive (docs/evaluation.md,
+// "Lines, session 9").
+struct WalkingLineParams {
+  std::int32_t wall_dip_px = 0;        // replaces LineParams::wall_dip_px
+  std::int32_t further_reach_px = 64;  // replaces LineParams::further_reach_px
+};
+
 struct VisionParams {
   LabelMask run_mask = kObjectLabels;  // the paper leaves green and white to the line detector
   std::int32_t merge_gap_px = 0;       // runs merge when they touch (4-connectivity)
   CameraModel camera;
   ObjectParams objects;
-  LineParams lines;
+  LineParams lines;                  // a standing robot's frames
+  WalkingLineParams walking_lines;   // what replaces some of `lines` while the robot walks
+  // Per frame, from the motion the caller commands: true while the robot walks (the frame is
+  // taken during the walk). The behaviour's VisionConsumer sets it.
+  bool walking = false;
 };
+
+// The line parameters of a frame: params.lines, with params.walking_lines in place while the
+// robot walks.
+LineParams frame_line_params(const VisionParams& params);
 
 struct VisionWorkspace {
   LabelImage labels;
