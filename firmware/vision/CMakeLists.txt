@@ -34,6 +34,6 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 # Object recognition and the camera geometry run once or a few times a frame: on a cold frame
 # (every budget sequence's first) their cost is their code's size more than their instructions, so
-# they are built for size (lab walking's worst frame 2.994 -> 2.988 ms high with this session's
+# they are built for size (lab walking's worst frame 3.006 -> 2.988 ms high with session 9's
 # lines; docs/budget.md, "Session 9"). The per-pixel loops stay -O2.
 set_source_files_properties(src/objects.cpp src/camera_geometry.cpp PROPERTIES COMPILE_OPTIONS -Os)
