@@ -138,9 +138,9 @@ struct LineParams {
   // Past a field line, the search for the next edge ends this many pixels beyond it (0: at the
   // horizon). The lines behind the nearest one mostly lie close behind it in the image (a T's
   // bar, the other side of a box or circle); a standing robot also sees far lines more than 64 px
-  // behind a near one: to the horizon, lab seeds 1-12 standing +5 pieces, no false positive. A
-  // walking robot's frames use 64 (VisionParams::walking: motion blur smears a corner's paint
-  // into a short line beyond it; docs/evaluation.md, "Lines, session 9").
+  // behind a near one: to the horizon, lab seeds 1-12 standing +4 pieces (+15 with wall_dip_px),
+  // no false positive. A walking robot's frames use 64 (VisionParams::walking: motion blur smears
+  // a corner's paint into a short line beyond it; docs/evaluation.md, "Lines, session 9").
   std::int32_t further_reach_px = 0;
   // Edge points a chain made only of edges behind a field line needs to be fitted (the others need
   // min_line_points): only every further_scan_every-th scan line looks behind, and a line behind
@@ -190,8 +190,8 @@ struct LineParams {
   // A run that is no field line (the border, or too wide) whose Y shows a dip (a rise, a fall by
   // min_line_contrast_y within kWallDipFallPx pixels of its start, then a rise by as much within
   // wall_dip_px) is a far line just in front of the wall with the blurred carpet between them:
-  // its part before the fall is tested as a field line, and the scan goes on from the fall.
-  // 0: off. Only with the frame's Y band. 20 px: lab seeds 1-12 standing +10 pieces, no false
+  // its part before the fall is tested as a field line, and the wall beyond it ends the scan
+  // line (as the border does). 0: off. Only with the frame's Y band. 20 px: lab seeds 1-12 standing +10 pieces, no false
   // positive. Off on a walking robot's frames (VisionParams::walking): motion blur smears the gap
   // away (walking -1 piece), and its cost would put lab walking's cold first frame at 3.04 ms
   // high, over the 3 ms budget gate (docs/evaluation.md, "Lines, session 9").
