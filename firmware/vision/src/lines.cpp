@@ -409,7 +409,7 @@ bool crossing_has_line_width(const LabelImage& img, const std::uint8_t* luma,
 struct Walk;
 bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& ac,
                        const Walk& start, const LineParams& p, std::int32_t* ex_q4,
-                       std::int32_t* ey_q4, Walk* after);
+                       std::int32_t* ey_q4, Walk* after, bool* along);
 
 // One scan line being walked: position (Q16) and step, pixels left.
 struct Walk {
@@ -554,7 +554,7 @@ bool cut_line_along_scan(const LabelImage& img, const RayPlane& rp, const Walk& 
 
 bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& ac,
                        const Walk& start, const LineParams& p, std::int32_t* ex_q4,
-                       std::int32_t* ey_q4, Walk* after) {
+                       std::int32_t* ey_q4, Walk* after, bool* along) {
   if (!rp.ok) return false;
   const std::uint8_t first = img.px[start.fy >> 16][start.fx >> 16];
   if (first != kWhite && first != kUnknown) return false;
@@ -576,6 +576,7 @@ bool cut_line_at_start(const LabelImage& img, const RayPlane& rp, const Across& 
                     &dy)) {
     if (!p.cut_along_scan || !cut_line_along_scan(img, rp, start, r, p, ex_q4, ey_q4)) return false;
     *after = r.at;
+    *along = true;
     return true;
   }
   // The chord's ends and, for the footprint, the green pixel beyond its far end.
@@ -1335,6 +1336,22 @@ bool cross_keep(const CrossKeep& k, const LineResult& out, const FieldLine& fl) 
   return true;
 }
 
+// LineParams::cut_along_min_sin_q14: false when members first..last of chain c hold a point of
+// EdgeOrigin::kCutAlong and the fitted line fl crosses the scan direction (ux, uy), Q14, with a
+// sine below min_sin_q14.
+bool crosses_scans(const Chain& c, int first, int last, const LineResult& out,
+                   const FieldLine& fl, std::int32_t ux, std::int32_t uy,
+                   std::int32_t min_sin_q14) {
+  bool cut = false;
+  for (int m = first; m <= last && !cut; ++m)
+    cut = out.edges[c.members[m]].origin == EdgeOrigin::kCutAlong;
+  if (!cut) return true;
+  // Q14 unit vectors: the cross product (Q28) is below 2^29.
+  std::int32_t s = fl.dir_x_q14 * uy - fl.dir_y_q14 * ux;
+  if (s < 0) s = -s;
+  return s >= min_sin_q14 * kOneQ14;
+}
+
 // Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
 // behind a field line, or when gaps_hidden_by_nearer) and appends the lines that keep() accepts.
 // stopped_at: nullptr for the cross scans (no such evidence there).
@@ -1427,6 +1444,9 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
       int trim_end = -1;
       if (fits) {
         if (!keep(fl)) continue;
+        if (p.cut_along_min_sin_q14 > 0 && !crosses_scans(c, r.first, r.last, out, fl, ux, uy,
+                                                          p.cut_along_min_sin_q14))
+          continue;
         if (p.end_bend_q4 > 0 && n >= min_points + 2) {
           const auto dist = [&](int m) {
             return ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
@@ -1530,6 +1550,15 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
                                        : Range{r.first, static_cast<std::int16_t>(r.last - 2)};
         continue;
       }
+      // Points on three scan lines span two scan spacings along the line, unless they are copies
+      // of one cut chord and its rounding (neighbouring scan lines that start in the same cut run
+      // of a line along them): a fitted line shorter than one spacing is no line. Q4 coordinates
+      // below 2^13: the squares stay below 2^27.
+      {
+        const std::int32_t lx = fl.x1_q4 - fl.x0_q4, ly = fl.y1_q4 - fl.y0_q4;
+        const std::int32_t min_q4 = p.scan_spacing_px * 16;
+        if (lx * lx + ly * ly < min_q4 * min_q4) continue;
+      }
       if (out.line_count >= kMaxLines) {
         out.lines_truncated = true;
         continue;
@@ -1571,6 +1600,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
       p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
+      p.cut_along_min_sin_q14 < 0 || p.cut_along_min_sin_q14 > kOneQ14 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
@@ -1735,9 +1765,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
     {
       std::int32_t cut_x_q4, cut_y_q4;
       Walk after;
-      if (cut_line_at_start(img, rays, across, wk, p, &cut_x_q4, &cut_y_q4, &after)) {
+      bool along = false;
+      if (cut_line_at_start(img, rays, across, wk, p, &cut_x_q4, &cut_y_q4, &after, &along)) {
         const std::int32_t stored = out.edge_count;
         if (!push_edge(cut_x_q4, cut_y_q4, LineType::kFieldLine)) continue;
+        if (along && out.edge_count > stored) out.edges[stored].origin = EdgeOrigin::kCutAlong;
         if (++accepted >= edges_here) {
           if (out.edge_count > stored) stopped_at[scan] = static_cast<std::int16_t>(stored);
           continue;
