@@ -990,32 +990,84 @@ void Renderer::Impl::fill_truth(const RenderInput& in, const CameraPose& cam, Gr
     const std::uint8_t id = ids[static_cast<std::size_t>(iv * kImageWidth + iu)];
     return id == kTruthLine || id == kTruthFloor;
   };
+  // A sample's view: 0 not in view; 1 its centre in view; 2 its centre off the image while the
+  // paint beside it, half a line width across, is in view (a line along the image's edge).
+  const double line_hw = world.lines.width_mm * 0.5;
+  auto sample_view = [&](double x, double y, double nx, double ny, double* u, double* v) {
+    if (visible(x, y, u, v)) return 1;
+    const double p[3] = {x, y, 0.0};
+    if (!project_point(k, cam, p, u, v)) return 0;
+    const long iu = static_cast<long>(dm::round_to_i64(*u));
+    const long iv = static_cast<long>(dm::round_to_i64(*v));
+    if (iu >= 0 && iv >= 0 && iu < kImageWidth && iv < kImageHeight) return 0;  // hidden
+    double eu = 0, ev = 0;
+    return visible(x + nx * line_hw, y + ny * line_hw, &eu, &ev) ||
+                   visible(x - nx * line_hw, y - ny * line_hw, &eu, &ev)
+               ? 2
+               : 0;
+  };
   for (std::size_t si = 0; si < segs.size(); ++si) {
     const LineSegment& s = segs[si];
     const double dx = s.x1_mm - s.x0_mm, dy = s.y1_mm - s.y0_mm;
     const double len = dm::sqrt(dx * dx + dy * dy);
+    if (len <= 0) continue;
+    const double nx = -dy / len, ny = dx / len;
     int n = static_cast<int>(len / 20.0) + 1;
     n = n > 1000 ? 1000 : n;
-    bool in_run = false;
+    // A piece is a run of samples of one view (1 or 2).
+    int run_view = 0, run_last = -1;
     VisibleLine cur{};
-    for (int j = 0; j <= n; ++j) {
-      const double f = static_cast<double>(j) / n;
-      const double x = s.x0_mm + f * dx, y = s.y0_mm + f * dy;
-      double u = 0, v = 0;
-      const bool vis = visible(x, y, &u, &v);
-      if (vis) {
-        if (!in_run) {
-          cur = VisibleLine{seg_feature[si], x, y, x, y, u, v, u, v};
-          in_run = true;
+    const auto close_run = [&] {
+      // A run of one sample (a line's end, or a line across an image corner, seen over less
+      // than 20 mm): its extent is found at 2 mm steps, up to the samples beside it.
+      if (cur.x0_mm == cur.x1_mm && cur.y0_mm == cur.y1_mm) {
+        const double fs = static_cast<double>(run_last) / n;
+        const int steps = static_cast<int>(len / n / 2.0);
+        cur.end_step_mm = 2.0;
+        for (int dir = -1; dir <= 1; dir += 2) {
+          for (int q = 1; q < steps; ++q) {
+            const double g = fs + dir * q * 2.0 / len;
+            if (g < 0.0 || g > 1.0) break;
+            const double gx = s.x0_mm + g * dx, gy = s.y0_mm + g * dy;
+            double gu = 0, gv = 0;
+            if (sample_view(gx, gy, nx, ny, &gu, &gv) != run_view) break;
+            if (dir < 0) {
+              cur.x0_mm = gx;
+              cur.y0_mm = gy;
+              cur.u0 = gu;
+              cur.v0 = gv;
+            } else {
+              cur.x1_mm = gx;
+              cur.y1_mm = gy;
+              cur.u1 = gu;
+              cur.v1 = gv;
+            }
+          }
         }
+      }
+      cur.centre_in_view = run_view == 1;
+      if (cur.x0_mm != cur.x1_mm || cur.y0_mm != cur.y1_mm) t->lines.push_back(cur);
+    };
+    for (int j = 0; j <= n + 1; ++j) {  // j = n + 1 closes the last run
+      double x = 0, y = 0, u = 0, v = 0;
+      int view = 0;
+      if (j <= n) {
+        const double f = static_cast<double>(j) / n;
+        x = s.x0_mm + f * dx;
+        y = s.y0_mm + f * dy;
+        view = sample_view(x, y, nx, ny, &u, &v);
+      }
+      if (view != run_view) {
+        if (run_view != 0) close_run();
+        if (view != 0) cur = VisibleLine{seg_feature[si], x, y, x, y, u, v, u, v};
+        run_view = view;
+      }
+      if (view != 0) {
         cur.x1_mm = x;
         cur.y1_mm = y;
         cur.u1 = u;
         cur.v1 = v;
-      }
-      if ((!vis || j == n) && in_run) {
-        if (cur.x0_mm != cur.x1_mm || cur.y0_mm != cur.y1_mm) t->lines.push_back(cur);
-        in_run = false;
+        run_last = j;
       }
     }
   }
@@ -1136,7 +1188,7 @@ std::string truth_to_json(const World& world, const GroundTruth& t) {
     o << "], \"image_px\": [";
     put_num(o, l.u0); o << ", "; put_num(o, l.v0); o << ", ";
     put_num(o, l.u1); o << ", "; put_num(o, l.v1);
-    o << "]}";
+    o << "]" << (l.centre_in_view ? "" : ", \"centre_in_view\": false") << "}";
   }
   o << "\n  ],\n  \"intersections\": [";
   for (std::size_t i = 0; i < t.intersections.size(); ++i) {

@@ -26,8 +26,7 @@ using aibo::sim::World;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::int64_t kCameraPeriodNumUs = 100000;
-constexpr double kTruthLineStepMm = 20.0;  // the renderer's sampling of line pieces (renderer.cpp)  // camera frame n at n * 100000 / 3 us
+constexpr std::int64_t kCameraPeriodNumUs = 100000;  // camera frame n at n * 100000 / 3 us
 
 double uni(sim::Rng& r, double lo, double hi) { return lo + (hi - lo) * r.uniform(); }
 
@@ -500,13 +499,15 @@ void truth_lines(const Scene& s, const GroundTruth& t, std::vector<TruthLinePiec
     TruthLinePiece p;
     p.feature = vl.feature;
     p.circle = vl.feature >= nseg;
-    // The renderer finds a piece's ends by sampling the line every 20 mm: the true end of the
-    // visible part lies up to 20 mm beyond, so extend by that much (within the painted segment).
+    p.centre_in_view = vl.centre_in_view;
+    // The renderer finds a piece's ends by sampling the line every 20 mm (2 mm for a piece of one
+    // such sample): the true end of the visible part lies up to that much beyond, so extend by
+    // that much (within the painted segment).
     double x0 = vl.x0_mm, y0 = vl.y0_mm, x1 = vl.x1_mm, y1 = vl.y1_mm;
     {
       const double ex = x1 - x0, ey = y1 - y0, el = std::hypot(ex, ey);
       if (el > 0) {
-        double ext0 = kTruthLineStepMm, ext1 = kTruthLineStepMm;
+        double ext0 = vl.end_step_mm, ext1 = vl.end_step_mm;
         if (!p.circle) {
           const sim::LineSegment& sg = w.lines.segments[static_cast<std::size_t>(vl.feature)];
           ext0 = std::min(ext0, std::hypot(x0 - sg.x0_mm, y0 - sg.y0_mm));

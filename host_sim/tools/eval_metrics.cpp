@@ -125,7 +125,7 @@ double TruthLinePiece::length_px() const {
 }
 
 bool TruthLinePiece::detectable() const {
-  return !circle && length_px() >= kMinLinePx && white_fraction >= 0.5;
+  return !circle && centre_in_view && length_px() >= kMinLinePx && white_fraction >= 0.5;
 }
 
 double point_polyline_px(const Pt& p, const std::vector<Pt>& poly, double* half_width,

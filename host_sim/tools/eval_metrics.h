@@ -107,6 +107,10 @@ struct TruthLinePiece {
   std::vector<Pt> pts;   // image polyline (distorted pixel coordinates)
   std::vector<double> half_width_px;  // per point
   double white_fraction = 0;  // samples labelled white in the ground truth
+  // false: the centre line lies off the image, only the paint beside it is in view. Such a piece
+  // is never detectable (the detector reports centre lines it sees), but a report along it is
+  // on paint, no false positive.
+  bool centre_in_view = true;
   double length_px() const;
   bool detectable() const;
 };

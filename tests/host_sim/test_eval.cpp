@@ -153,7 +153,7 @@ TEST(EvalLines, PerfectEmptySpuriousAndTolerance) {
   EXPECT_EQ(score_lines(truth, {b}, {}, {}, kW, kH).false_pos, 1);
 }
 
-TEST(EvalLines, ShortThinAndCircleLinesAreNotRequired) {
+TEST(EvalLines, ShortThinCircleAndOffImageLinesAreNotRequired) {
   TruthLinePiece shortp = piece(0, 10, 100, 25, 100, 1);
   TruthLinePiece thin = piece(1, 10, 50, 200, 50, 0.2);
   thin.white_fraction = 0.1;
@@ -162,8 +162,17 @@ TEST(EvalLines, ShortThinAndCircleLinesAreNotRequired) {
   EXPECT_FALSE(shortp.detectable());
   EXPECT_FALSE(thin.detectable());
   EXPECT_FALSE(circle.detectable());
+  // A line whose centre lies just below the image, its paint in view along the bottom edge.
+  TruthLinePiece below = piece(2, 10, 163, 200, 163, 6);
+  below.centre_in_view = false;
+  EXPECT_FALSE(below.detectable());
+  below.centre_in_view = true;
+  EXPECT_TRUE(below.detectable());
+  below.centre_in_view = false;
   // A report on any of them counts as neither a detection nor a false positive.
-  const LineScore s = score_lines({shortp, thin, circle}, {line(50, 80, 90, 80), line(20, 50, 190, 50)}, {}, {}, kW, kH);
+  const LineScore s = score_lines({shortp, thin, circle, below},
+                                  {line(50, 80, 90, 80), line(20, 50, 190, 50), line(10, 157, 190, 158)},
+                                  {}, {}, kW, kH);
   EXPECT_EQ(s.detectable, 0);
   EXPECT_EQ(s.false_pos, 0);
 }

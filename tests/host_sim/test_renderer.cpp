@@ -342,6 +342,44 @@ TEST(Renderer, MotionBlurSmearsEdges) {
   EXPECT_NE(f, f2);
 }
 
+TEST(Renderer, ALineAlongTheImageEdgeIsListedWithItsCentreOffTheImage) {
+  // Coming nearer the halfway line (x = 0, across the view): first its centre line is in view
+  // at the image's bottom; a few millimetres nearer, only the paint beside it is, and the piece
+  // is listed with centre_in_view false and its ends below the image. Every listed piece's ends
+  // lie inside the image exactly when its centre is in view.
+  const World w = load("lab");
+  Renderer r(w);
+  std::vector<std::uint8_t> f = frame();
+  GroundTruth t;
+  int centre = 0, paint = 0;
+  for (double d = 200; d <= 700; d += 5) {
+    r.render(view(-d, 300, 0, -20, 0, 0), f.data(), &t);
+    for (const VisibleLine& l : t.lines) {
+      const bool in0 = l.v0 < kImageHeight - 0.5 && l.v0 > -0.5 && l.u0 > -0.5 && l.u0 < kImageWidth - 0.5;
+      const bool in1 = l.v1 < kImageHeight - 0.5 && l.v1 > -0.5 && l.u1 > -0.5 && l.u1 < kImageWidth - 0.5;
+      EXPECT_EQ(in0, l.centre_in_view) << d;
+      EXPECT_EQ(in1, l.centre_in_view) << d;
+      if (l.feature != 4) continue;
+      if (l.centre_in_view) {
+        ++centre;
+        continue;
+      }
+      // Off the image at its bottom (others leave by its sides): the paint in view is white
+      // pixels in the bottom rows.
+      if (l.v0 < kImageHeight - 0.5 || l.v1 < kImageHeight - 0.5) continue;
+      ++paint;
+      int white = 0;
+      for (int y = kImageHeight - 4; y < kImageHeight; ++y)
+        for (int x = 16; x < kImageWidth; ++x)
+          white += t.labels[static_cast<std::size_t>(y * kImageWidth + x)] ==
+                   static_cast<std::uint8_t>(Label::kWhite);
+      EXPECT_GT(white, 50) << d;
+    }
+  }
+  EXPECT_GE(centre, 10);
+  EXPECT_GE(paint, 1);
+}
+
 TEST(Renderer, GroundTruthMatchesTheFrame) {
   const World w = load("lab");
   Renderer r(w);

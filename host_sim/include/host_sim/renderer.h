@@ -75,6 +75,12 @@ struct VisibleLine {
   int feature = 0;  // segments first, then circles (each circle split into kCircleChords chords)
   double x0_mm, y0_mm, x1_mm, y1_mm;  // visible piece on the floor
   double u0, v0, u1, v1;              // its end points in the image
+  // false: the piece's centre line lies just off the image while its paint beside it is in view
+  // (a line along the image's edge): its end points are off the image.
+  bool centre_in_view = true;
+  // The sampling step at its ends: the piece's true ends lie up to this far beyond them (a piece
+  // of one 20 mm sample is measured again at 2 mm steps).
+  double end_step_mm = 20.0;
 };
 
 struct VisibleIntersection {
