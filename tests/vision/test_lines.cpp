@@ -921,6 +921,22 @@ TEST(Lines, AShortLineBehindTheNearestNeedsFewerPoints) {
   EXPECT_EQ(behind_lines(), 1);
   four.min_behind_line_points = 1;
   EXPECT_EQ(detect_lines(*img, cam, hz, four, *out), LineStatus::kBadParams);
+  // The same piece as a wall's base behind the near line (white with no carpet beyond: a border)
+  // is no line from three points: fewer points are for field lines, short and far behind nearer
+  // ones; a border is the field's long edge, and three points of one were a wall's corner or a
+  // beacon's foot.
+  for (int y = 53; y < 80; ++y)
+    for (int x = 40; x < 62; ++x) img->px[y][x] = label_index(y < 76 ? Label::kUnknown : Label::kWhite);
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  int behind_borders = 0;
+  for (int i = 0; i < out->edge_count; ++i)
+    behind_borders += out->edges[i].origin == EdgeOrigin::kBehind &&
+                      out->edges[i].type == LineType::kBorder && out->edges[i].y_q4 > 70 * 16;
+  EXPECT_EQ(behind_borders, 3);
+  int borders = 0;
+  for (int k = 0; k < out->line_count; ++k)
+    borders += out->lines[k].type == LineType::kBorder && out->lines[k].mean_y_q4 > 70 * 16;
+  EXPECT_EQ(borders, 0);
 }
 
 TEST(Lines, AScanLineLooksBehindAfterOneThatFoundALineThere) {

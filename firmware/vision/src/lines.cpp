@@ -1372,10 +1372,12 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
     bool behind = true;  // every member lies behind a field line
     for (int m = 0; m < c.count && behind; ++m)
       behind = out.edges[c.members[m]].origin == EdgeOrigin::kBehind;
+    // Fewer points for field lines only (LineParams::min_behind_line_points).
     const std::int32_t min_points =
-        behind || (p.hidden_gap_chains && c.count >= p.min_behind_line_points &&
-                   c.count < p.min_line_points &&
-                   gaps_hidden_by_nearer(c, out, stopped_at, ux, uy, p.join_tolerance_q4))
+        c.type == LineType::kFieldLine &&
+                (behind || (p.hidden_gap_chains && c.count >= p.min_behind_line_points &&
+                            c.count < p.min_line_points &&
+                            gaps_hidden_by_nearer(c, out, stopped_at, ux, uy, p.join_tolerance_q4)))
             ? p.min_behind_line_points
             : p.min_line_points;
     if (c.count < min_points) continue;

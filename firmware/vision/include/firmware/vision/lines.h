@@ -145,7 +145,10 @@ struct LineParams {
   // Edge points a chain made only of edges behind a field line needs to be fitted (the others need
   // min_line_points): only every further_scan_every-th scan line looks behind, and a line behind
   // is partly hidden by the nearer one, so it yields about half the points. 3 gained 0..+9.8 points
-  // on lab seeds 1-12 with no false positive (docs/evaluation.md, "Lines, session 4").
+  // on lab seeds 1-12 with no false positive (docs/evaluation.md, "Lines, session 4"). Field lines
+  // only, as for hidden_gap_chains: a border (the field's long edge) always needs
+  // min_line_points, and three points of one were a wall's corner or a beacon's foot (seeds 13-60:
+  // two false borders fewer, pieces -1; docs/evaluation.md, "Lines, session 10").
   std::int32_t min_behind_line_points = 3;
   // A chain of fewer than min_line_points (but min_behind_line_points) is fitted as well when every
   // scan line it skips stopped at a field line nearer than it (by join_tolerance_q4 along the
