@@ -504,16 +504,25 @@ void truth_lines(const Scene& s, const GroundTruth& t, std::vector<TruthLinePiec
     // such sample): the true end of the visible part lies up to that much beyond, so extend by
     // that much (within the painted segment).
     double x0 = vl.x0_mm, y0 = vl.y0_mm, x1 = vl.x1_mm, y1 = vl.y1_mm;
+    // The paint's round cap: a piece that reaches its segment's end goes on half a line width
+    // beyond it on the floor (the renderer paints each segment as the points within half a width
+    // of it; at a corner the cap lies in the other line's paint). Matched against, not measured:
+    // it is no part of the piece's length for detectable().
+    double cap0 = 0, cap1 = 0;
     {
       const double ex = x1 - x0, ey = y1 - y0, el = std::hypot(ex, ey);
       if (el > 0) {
         double ext0 = vl.end_step_mm, ext1 = vl.end_step_mm;
         if (!p.circle) {
           const sim::LineSegment& sg = w.lines.segments[static_cast<std::size_t>(vl.feature)];
-          ext0 = std::min(ext0, std::hypot(x0 - sg.x0_mm, y0 - sg.y0_mm));
-          ext0 = std::min(ext0, std::hypot(x0 - sg.x1_mm, y0 - sg.y1_mm));
-          ext1 = std::min(ext1, std::hypot(x1 - sg.x0_mm, y1 - sg.y0_mm));
-          ext1 = std::min(ext1, std::hypot(x1 - sg.x1_mm, y1 - sg.y1_mm));
+          const double to_end0 = std::min(std::hypot(x0 - sg.x0_mm, y0 - sg.y0_mm),
+                                          std::hypot(x0 - sg.x1_mm, y0 - sg.y1_mm));
+          const double to_end1 = std::min(std::hypot(x1 - sg.x0_mm, y1 - sg.y0_mm),
+                                          std::hypot(x1 - sg.x1_mm, y1 - sg.y1_mm));
+          ext0 = std::min(ext0, to_end0);
+          ext1 = std::min(ext1, to_end1);
+          if (ext0 >= to_end0) cap0 = half_w;
+          if (ext1 >= to_end1) cap1 = half_w;
         }
         x0 -= ex / el * ext0;
         y0 -= ey / el * ext0;
@@ -548,7 +557,25 @@ void truth_lines(const Scene& s, const GroundTruth& t, std::vector<TruthLinePiec
       }
     }
     p.white_fraction = in_image ? static_cast<double>(white) / in_image : 0.0;
-    if (!p.pts.empty()) pieces->push_back(std::move(p));
+    if (p.pts.empty()) continue;
+    // The caps, as one more point at each end that has one (its half width the end's).
+    const auto cap_point = [&](double cap, double sx, double sy, bool front) {
+      const double c[3] = {sx * cap + (front ? x0 : x1), sy * cap + (front ? y0 : y1), 0};
+      double u = 0, vv = 0;
+      if (cap <= 0 || !sim::project_point(k, t.camera, c, &u, &vv)) return;
+      if (front) {
+        p.pts.insert(p.pts.begin(), Pt{u, vv});
+        p.half_width_px.insert(p.half_width_px.begin(), p.half_width_px.front());
+        p.cap_front = true;
+      } else {
+        p.pts.push_back(Pt{u, vv});
+        p.half_width_px.push_back(p.half_width_px.back());
+        p.cap_back = true;
+      }
+    };
+    cap_point(cap0, -dx / len, -dy / len, true);
+    cap_point(cap1, dx / len, dy / len, false);
+    pieces->push_back(std::move(p));
   }
   // Every junction of the world's straight segments, projected (in view or not) ...
   for (int i = 0; i < nseg; ++i)

@@ -119,7 +119,9 @@ ObjectScore score_objects(const std::vector<TruthObject>& truth,
 
 double TruthLinePiece::length_px() const {
   double l = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i)
+  const std::size_t first = cap_front ? 1 : 0;
+  const std::size_t end = cap_back && !pts.empty() ? pts.size() - 1 : pts.size();
+  for (std::size_t i = first + 1; i < end; ++i)
     l += std::hypot(pts[i].u - pts[i - 1].u, pts[i].v - pts[i - 1].v);
   return l;
 }

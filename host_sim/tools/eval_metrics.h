@@ -111,6 +111,9 @@ struct TruthLinePiece {
   // is never detectable (the detector reports centre lines it sees), but a report along it is
   // on paint, no false positive.
   bool centre_in_view = true;
+  // pts' first / last point is the paint's cap beyond the segment's end (half a line width on the
+  // floor): matched against, but no part of length_px().
+  bool cap_front = false, cap_back = false;
   double length_px() const;
   bool detectable() const;
 };

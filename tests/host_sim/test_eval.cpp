@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -175,6 +176,66 @@ TEST(EvalLines, ShortThinCircleAndOffImageLinesAreNotRequired) {
                                   {}, {}, kW, kH);
   EXPECT_EQ(s.detectable, 0);
   EXPECT_EQ(s.false_pos, 0);
+}
+
+TEST(EvalLines, APieceMayRunOnIntoItsPaintsCapButItsLengthDoesNotCountIt) {
+  // A piece ending at its segment's end, at (100, 100), with the cap's point 4 px beyond it.
+  TruthLinePiece p = piece(0, 10, 100, 100, 100, 1);
+  const double core = p.length_px();
+  p.pts.push_back(Pt{104, 100});
+  p.half_width_px.push_back(1);
+  p.cap_back = true;
+  EXPECT_DOUBLE_EQ(p.length_px(), core);
+  // A report running 4 px on past the end (into the other line's paint at a corner) is the
+  // piece: detected, no false positive. Without the cap it is neither (more than 3 px + the half
+  // width beyond the end).
+  const LineScore with_cap = score_lines({p}, {line(20, 100, 104.5, 100)}, {}, {}, kW, kH);
+  EXPECT_EQ(with_cap.detected, 1);
+  EXPECT_EQ(with_cap.false_pos, 0);
+  const LineScore without = score_lines({piece(0, 10, 100, 100, 100, 1)}, {line(20, 100, 104.5, 100)}, {}, {}, kW, kH);
+  EXPECT_EQ(without.detected, 0);
+  EXPECT_EQ(without.false_pos, 1);
+  // 8 px past the end is past the cap as well.
+  EXPECT_EQ(score_lines({p}, {line(20, 100, 112, 100)}, {}, {}, kW, kH).false_pos, 1);
+}
+
+TEST(EvalLines, TruthPiecesAtASegmentsEndCarryTheCap) {
+  // Looking into the field's corner at (-2700, -1800) from 700 mm: the two lines' pieces that
+  // reach the corner end half a line width beyond it on the floor, and only those ends.
+  Scene s;
+  std::string err;
+  ASSERT_TRUE(load_scene("lab", AIBO_SIM_SCENARIO_DIR, &s, &err)) << err;
+  aibo::sim::RenderInput in;
+  in.body.x_mm = -2200;
+  in.body.y_mm = -1300;
+  in.body.yaw_rad = -2.356;
+  in.head = aibo::sim::HeadAngles{-0.35, 0, 0};
+  std::vector<std::uint8_t> f(aibo::hal::openr::kFrameBytes);
+  aibo::sim::GroundTruth t;
+  s.renderer->render(in, f.data(), &t);
+  std::vector<TruthLinePiece> pieces;
+  std::vector<TruthJunction> junctions;
+  truth_lines(s, t, &pieces, &junctions);
+  int capped = 0;
+  for (const TruthLinePiece& p : pieces) {
+    if (p.circle) {
+      EXPECT_FALSE(p.cap_front || p.cap_back);
+      continue;
+    }
+    const aibo::sim::LineSegment& sg = s.world.lines.segments[static_cast<std::size_t>(p.feature)];
+    for (int end = 0; end < 2; ++end) {
+      if (!(end == 0 ? p.cap_front : p.cap_back)) continue;
+      ++capped;
+      // The cap's point projects from a floor point half a width beyond one of the segment's
+      // ends: the world corner (-2700, -1800) for both lines here.
+      const Pt c = end == 0 ? p.pts.front() : p.pts.back();
+      const Pt q = end == 0 ? p.pts[1] : p.pts[p.pts.size() - 2];
+      EXPECT_GT(std::hypot(c.u - q.u, c.v - q.v), 0.0);
+      EXPECT_TRUE((sg.x0_mm == -2700 && sg.y0_mm == -1800) || (sg.x1_mm == -2700 && sg.y1_mm == -1800))
+          << p.feature;
+    }
+  }
+  EXPECT_EQ(capped, 2);
 }
 
 TEST(EvalLines, Intersections) {
