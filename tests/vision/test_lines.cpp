@@ -939,6 +939,50 @@ TEST(Lines, AShortLineBehindTheNearestNeedsFewerPoints) {
   EXPECT_EQ(borders, 0);
 }
 
+TEST(Lines, AChainOfFewerPointsMustFitWithinHalfAPixel) {
+  // The scene of AShortLineBehindTheNearestNeedsFewerPoints, the piece behind the near line
+  // broken into three steps (rows 80, 81, 79): its three points behind fit a line at
+  // about 0.7 px RMS, within max_residual_q4 (1 px) but not max_short_residual_q4 (0.5 px).
+  const CameraFrame cam = camera_frame(CameraPose{-174533, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(52);
+  for (int x = 0; x < 208; ++x)
+    for (int t = 0; t < 4; ++t) img->px[120 + t][x] = label_index(Label::kWhite);
+  for (int x = 40; x < 62; ++x) {
+    const int top = x < 47 ? 80 : x < 55 ? 81 : 79;
+    for (int t = 0; t < 2; ++t) img->px[top + t][x] = label_index(Label::kWhite);
+  }
+  auto out = std::make_unique<LineResult>();
+  const auto behind_lines = [&] {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k)
+      n += std::fabs(out->lines[k].mean_y_q4 / 16.0 - 81.5) < 2 ? 1 : 0;
+    return n;
+  };
+  LineParams p;
+  p.further_after_behind = false;  // only every second scan line looks past the near line
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  std::vector<std::int32_t> xs, ys;
+  for (int i = 0; i < out->edge_count; ++i)
+    if (out->edges[i].origin == EdgeOrigin::kBehind && out->edges[i].type == LineType::kFieldLine &&
+        out->edges[i].y_q4 > 70 * 16 && out->edges[i].y_q4 < 100 * 16) {
+      xs.push_back(out->edges[i].x_q4);
+      ys.push_back(out->edges[i].y_q4);
+    }
+  ASSERT_EQ(xs.size(), 3u);
+  FieldLine fit{};
+  ASSERT_TRUE(fit_line(xs.data(), ys.data(), 3, &fit));
+  EXPECT_GT(fit.residual_q4, p.max_short_residual_q4);
+  EXPECT_LE(fit.residual_q4, p.max_residual_q4);
+  EXPECT_EQ(behind_lines(), 0);
+  LineParams loose = p;
+  loose.max_short_residual_q4 = p.max_residual_q4;
+  ASSERT_EQ(detect_lines(*img, cam, hz, loose, *out), LineStatus::kOk);
+  EXPECT_EQ(behind_lines(), 1);
+  loose.max_short_residual_q4 = -1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, loose, *out), LineStatus::kBadParams);
+}
+
 TEST(Lines, AScanLineLooksBehindAfterOneThatFoundALineThere) {
   // A near line across the view; behind it line A (rows 100-101) on the left half and line B
   // (rows 60-61, farther) on the right half; a wall face above B on the far right. Every second

@@ -1441,8 +1441,12 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
       // arm beyond the turn; the first end cut its start two points at a time). A chain long
       // enough for two lines (LineParams::bend_split) is split at its corner instead, as one that
       // fits badly: both arms of a junction at a small angle are lines.
-      const bool fits = fitted && fl.residual_q4 <= p.max_residual_q4 &&
-                        worst_q4 <= p.max_point_offset_q4;
+      // Fewer points than min_line_points (a chain behind a field line, or across hidden gaps):
+      // LineParams::max_short_residual_q4.
+      const bool fits =
+          fitted &&
+          fl.residual_q4 <= (n < p.min_line_points ? p.max_short_residual_q4 : p.max_residual_q4) &&
+          worst_q4 <= p.max_point_offset_q4;
       int trim_end = -1;
       if (fits) {
         if (!keep(fl)) continue;
@@ -1603,6 +1607,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
       p.cut_along_min_sin_q14 < 0 || p.cut_along_min_sin_q14 > kOneQ14 ||
+      p.max_short_residual_q4 < 0 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||

@@ -209,6 +209,13 @@ struct LineParams {
   std::int32_t max_scan_gap = 2;  // scan lines an edge may skip within a chain
   std::int32_t min_line_points = 4;
   std::int32_t max_residual_q4 = 16;                  // 1 px RMS
+  // The RMS a chain of fewer than min_line_points points (behind a field line, or across hidden
+  // gaps: min_behind_line_points) may fit with, Q4. Three points fix a line with one degree of
+  // freedom to spare, and a far line's points lie on it within their rounding; three points of
+  // different things (a far corner's two arms and a near line's edge) fit at 0.7 px. Default
+  // 0.5 px: seeds 13-60 one false line fewer, no piece lost (0.375 px loses two; docs/
+  // evaluation.md, "Lines, session 10").
+  std::int32_t max_short_residual_q4 = 8;
   // No point of a line farther from it than this (edge points of a straight edge sampled at
   // pixel centres stray by at most about a pixel); a chain with one is split or dropped. 1.25 px
   // (was 2): a chain that runs on around a shallow corner (a line meeting the border line at 20
