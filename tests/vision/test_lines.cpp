@@ -1618,6 +1618,54 @@ TEST(Lines, CrossScansFindALineAlongTheScanLinesOnceAndOnlyOnce) {
   EXPECT_EQ(detect_lines(*img, cam, hz, bad, *out), LineStatus::kBadParams);
 }
 
+TEST(Lines, CrossScanPointsBeyondTheFloorsEdgeAreNoPaint) {
+  // Looking down 30 degrees at the field's edge on row 100 (a wall's white base above it, the
+  // dark room beyond), with a pole standing behind the wall: white, two pixels wide, carpet-
+  // labelled specks either side (a beacon's white foot against green-tinged shadow). The cross
+  // scans find green-white-green runs on it, steep: a line of their points, but beyond the border
+  // the scans up found, so no paint on the floor.
+  const CameraFrame cam = camera_frame(CameraPose{-523599, 0, 0, 0, 0}, CameraModel{});
+  const Horizon hz = compute_horizon(cam, 208);
+  auto img = field_image(100);
+  for (int y = 40; y < 88; ++y)
+    for (int x = 97; x < 103; ++x)
+      img->px[y][x] = label_index(x == 99 || x == 100 ? Label::kWhite : Label::kGreen);
+  auto out = std::make_unique<LineResult>();
+  const auto pole_lines = [&] {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k) {
+      const FieldLine& l = out->lines[k];
+      n += l.type == LineType::kFieldLine && l.mean_y_q4 < 88 * 16 &&
+                   std::abs(l.mean_x_q4 - 100 * 16) < 3 * 16
+               ? 1
+               : 0;
+    }
+    return n;
+  };
+  const auto borders = [&] {
+    int n = 0;
+    for (int k = 0; k < out->line_count; ++k) n += out->lines[k].type == LineType::kBorder;
+    return n;
+  };
+  LineParams p;
+  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_GE(borders(), 1);
+  EXPECT_EQ(pole_lines(), 0);
+  LineParams keep = p;
+  keep.cross_beyond_border_q4 = 0;
+  ASSERT_EQ(detect_lines(*img, cam, hz, keep, *out), LineStatus::kOk);
+  EXPECT_EQ(pole_lines(), 1);
+  // The same pole standing on the floor (carpet around it down to the image's bottom, no border
+  // below it) is a line of the cross scans either way.
+  auto floor = field_image(20);
+  for (int y = 40; y < 88; ++y)
+    for (int x = 99; x < 101; ++x) floor->px[y][x] = label_index(Label::kWhite);
+  ASSERT_EQ(detect_lines(*floor, cam, hz, p, *out), LineStatus::kOk);
+  EXPECT_EQ(pole_lines(), 1);
+  keep.cross_beyond_border_q4 = -1;
+  EXPECT_EQ(detect_lines(*img, cam, hz, keep, *out), LineStatus::kBadParams);
+}
+
 TEST(Lines, ScanIsBitExactAtEveryRoll) {
   // The carpet and run walks have a row-stepping path for scan lines that move one row a step
   // (rolls below 45 degrees, with the Y band) and the general one (steeper rolls, labels only).

@@ -30,6 +30,12 @@ constexpr std::int32_t kMaxChainStartSlope = 8;
 // Distinct edge points a fitted line needs (fit_chains): two fix any line.
 constexpr int kMinDistinctLinePoints = 3;
 
+// A border's fitted extent ends at the last scan line that found it; the floor's edge goes on
+// towards the next (scan_spacing_px on) and past it, where a blob or a wall hid it: a cross-scan
+// point up to two default scan spacings beyond a border's end still lies beyond the floor's edge
+// (LineParams::cross_beyond_border_q4).
+constexpr std::int32_t kBorderReachPx = 8;
+
 struct Chain {
   std::int16_t first, last, prev;  // edge indices (prev: the one before last, or -1)
   std::int16_t count;
@@ -1352,6 +1358,31 @@ bool crosses_scans(const Chain& c, int first, int last, const LineResult& out,
   return s >= min_sin_q14 * kOneQ14;
 }
 
+// A point (Q4) beyond the floor's edge: past one of the first `lines` lines of out that is a
+// border, by more than margin_q4 on the side the scan direction up (ux, uy, Q14) points to, and
+// along it within its fitted extent or kBorderReachPx beyond an end.
+bool beyond_border(const LineResult& out, std::int32_t lines, std::int32_t x, std::int32_t y,
+                   std::int32_t ux, std::int32_t uy, std::int32_t margin_q4) {
+  for (std::int32_t k = 0; k < lines; ++k) {
+    const FieldLine& b = out.lines[k];
+    if (b.type != LineType::kBorder) continue;
+    // Q4 coordinates below 2^13, Q14 directions: the products stay below 2^28.
+    const std::int32_t rx = x - b.x0_q4, ry = y - b.y0_q4;
+    std::int32_t t = rx * b.dir_x_q14 + ry * b.dir_y_q14;
+    std::int32_t len = (b.x1_q4 - b.x0_q4) * b.dir_x_q14 + (b.y1_q4 - b.y0_q4) * b.dir_y_q14;
+    if (len < 0) {
+      len = -len;
+      t = -t;
+    }
+    constexpr std::int32_t kReachQ18 = kBorderReachPx * 16 * kOneQ14;
+    if (t < -kReachQ18 || t > len + kReachQ18) continue;
+    std::int32_t h = ry * b.dir_x_q14 - rx * b.dir_y_q14;  // along the normal (-dy, dx)
+    if (uy * b.dir_x_q14 - ux * b.dir_y_q14 < 0) h = -h;    // the normal pointing up
+    if (h > margin_q4 * kOneQ14) return true;
+  }
+  return false;
+}
+
 // Fits each chain of at least min_line_points (min_behind_line_points when all its points lie
 // behind a field line, or when gaps_hidden_by_nearer) and appends the lines that keep() accepts.
 // stopped_at: nullptr for the cross scans (no such evidence there).
@@ -1607,7 +1638,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
       p.cut_along_min_sin_q14 < 0 || p.cut_along_min_sin_q14 > kOneQ14 ||
-      p.max_short_residual_q4 < 0 ||
+      p.max_short_residual_q4 < 0 || p.cross_beyond_border_q4 < 0 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
@@ -1902,6 +1933,11 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
           continue;
         const std::int32_t ex = (x + r.last_x) * 8 + 8, ey = (y + r.last_y) * 8 + 8;
         if (hz.valid && above_q4(ex, ey) > 0) continue;
+        // Beyond the floor's edge (LineParams::cross_beyond_border_q4): a wall's or a beacon's
+        // edge, not paint on the floor.
+        if (p.cross_beyond_border_q4 > 0 &&
+            beyond_border(out, up_lines, ex, ey, ux, uy, p.cross_beyond_border_q4))
+          continue;
         // Steep here: through the run's middle the paint reaches along the scan direction up at
         // least as far as the run is long (less one pixel), as it does where a line at 45 degrees
         // or more is crossed; a shallower line crossed at a glancing angle is only its width thick

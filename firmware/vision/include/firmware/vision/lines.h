@@ -169,6 +169,13 @@ struct LineParams {
   // Edge points a cross-scan chain needs to be fitted: at 8 px spacing a steep line 24 px long in
   // the image (the evaluation's shortest) meets three cross scans.
   std::int32_t min_cross_line_points = 3;
+  // A cross-scan point beyond a border of the scans up (the floor's edge) by more than this
+  // (Q4, across the border, towards the horizon; 0: kept) is no paint on the floor: the cross
+  // scans have no end at the border as the scans up do, and they met a wall's or a beacon's edge
+  // with carpet-labelled specks beside it (two such points and one on the floor made a steep
+  // line). Default 2 px: lab seeds 1-36 unchanged; 37-60 walking two false lines fewer and one
+  // piece more (1-4 px alike; docs/evaluation.md, "Lines, session 10").
+  std::int32_t cross_beyond_border_q4 = 32;
   std::int32_t min_green_px = 2;
   // Hard cap on a field line's white run; the real test is line_width_mm on the floor.
   std::int32_t max_line_width_px = 64;
