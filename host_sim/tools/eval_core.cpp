@@ -240,7 +240,6 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CUT_ALONG")) p.lines.cut_along_scan = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_SHORT_RESIDUAL_Q4")) p.lines.max_short_residual_q4 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS_BEYOND_BORDER_Q4")) p.lines.cross_beyond_border_q4 = std::atoi(e);
-  if (const char* e = std::getenv("AIBO_EVAL_LINE_CUT_ALONG_SIN")) p.lines.cut_along_min_sin_q14 = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_START_SLOPE")) p.lines.chain_start_slope = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_HIDDEN_GAPS")) p.lines.hidden_gap_chains = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);

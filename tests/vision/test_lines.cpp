@@ -1447,10 +1447,23 @@ TEST(Lines, ANearLineAlongTheBottomEdgeIsMeasuredAlongTheScan) {
   ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
   ASSERT_EQ(bottom_lines(&y), 1);
   EXPECT_NEAR(y, 156.5, 1.5);
+  // Its points are marked as measured along the scan (EdgeOrigin::kCutAlong), and only they.
+  const auto cut_along = [&] {
+    int n = 0;
+    for (int k = 0; k < out->edge_count; ++k)
+      n += out->edges[k].origin == EdgeOrigin::kCutAlong ? 1 : 0;
+    return n;
+  };
+  EXPECT_GE(cut_along(), 10);
+  for (int k = 0; k < out->edge_count; ++k)
+    if (out->edges[k].origin == EdgeOrigin::kCutAlong) {
+      EXPECT_GE(out->edges[k].y_q4, 150 * 16);
+    }
   LineParams off = p;
   off.cut_along_scan = false;
   ASSERT_EQ(detect_lines(*img, cam, hz, off, *out), LineStatus::kOk);
   EXPECT_EQ(bottom_lines(&y), 0);
+  EXPECT_EQ(cut_along(), 0);
   // Its centre a few pixels below the image (its far half in view): within two pixels of the
   // image's edge or beyond it, it is not measured.
   auto half_out = across(gx159 - 5);
@@ -1471,59 +1484,6 @@ TEST(Lines, ANearLineAlongTheBottomEdgeIsMeasuredAlongTheScan) {
     for (int yy = 100; yy < 147; ++yy) speck->px[yy][x] = label_index(Label::kGreen);
   ASSERT_EQ(detect_lines(*speck, cam, hz, p, *out), LineStatus::kOk);
   EXPECT_EQ(bottom_lines(&y), 1);
-}
-
-TEST(Lines, ALineMeasuredAlongTheScanMustCrossTheScanLinesNearlySquare) {
-  const CameraFrame cam = camera_frame(CameraPose{-600000, 0, 0, 0, 0}, CameraModel{});
-  const Horizon hz = compute_horizon(cam, 208);
-  auto out = std::make_unique<LineResult>();
-  const auto cut_along = [&] {
-    int n = 0;
-    for (int k = 0; k < out->edge_count; ++k)
-      n += out->edges[k].origin == EdgeOrigin::kCutAlong ? 1 : 0;
-    return n;
-  };
-  LineParams p;
-  p.cross_scan_spacing_px = 0;
-  LineParams any = p;
-  any.cut_along_min_sin_q14 = 0;
-  // A near line across the view along the image's bottom edge: its points are measured along the
-  // scan and marked so, and the line crosses the scan lines square.
-  std::int32_t gx = 0, gy = 0;
-  ASSERT_TRUE(pixel_to_ground(cam, 104 * 16 + 8, 156 * 16 + 8, 6000, &gx, &gy));
-  auto img = blank_image();
-  std::memset(img->px, label_index(Label::kGreen), sizeof img->px);
-  paint_floor_segment(img.get(), cam, gx, -400, gx, 400, 12.5);
-  ASSERT_EQ(detect_lines(*img, cam, hz, p, *out), LineStatus::kOk);
-  EXPECT_GE(cut_along(), 10);
-  ASSERT_EQ(out->line_count, 1);
-  // A wall's white triangle in the bottom-left corner, its base running 35 degrees off the scan
-  // lines from (0, 100) to (42, 160): the scan lines that start in it and meet carpet within a
-  // line's width on the floor give points along its base, and the horizon's chord reaches the
-  // image's edge. They fit a line, refused at the default sine of 45 degrees.
-  auto wall = blank_image();
-  std::memset(wall->px, label_index(Label::kGreen), sizeof wall->px);
-  for (int y = 100; y < 160; ++y)
-    for (int x = 0; x * 60 < (y - 100) * 42; ++x) wall->px[y][x] = label_index(Label::kWhite);
-  ASSERT_EQ(detect_lines(*wall, cam, hz, any, *out), LineStatus::kOk);
-  EXPECT_GE(cut_along(), 3);
-  ASSERT_EQ(out->line_count, 1);
-  const FieldLine& l = out->lines[0];
-  // Its sine with the (vertical) scan lines: |dir_x|, about sin 35 degrees.
-  EXPECT_NEAR(std::fabs(l.dir_x_q14 / 16384.0), std::sin(35.0 * kPiD / 180.0), 0.08);
-  ASSERT_EQ(detect_lines(*wall, cam, hz, p, *out), LineStatus::kOk);
-  EXPECT_GE(cut_along(), 3);
-  EXPECT_EQ(out->line_count, 0);
-  // Allowed at a sine below its own, refused above it; out of range, the parameter is refused.
-  LineParams low = p;
-  low.cut_along_min_sin_q14 = 6000;  // 21.5 degrees
-  ASSERT_EQ(detect_lines(*wall, cam, hz, low, *out), LineStatus::kOk);
-  EXPECT_EQ(out->line_count, 1);
-  LineParams bad = p;
-  bad.cut_along_min_sin_q14 = -1;
-  EXPECT_EQ(detect_lines(*wall, cam, hz, bad, *out), LineStatus::kBadParams);
-  bad.cut_along_min_sin_q14 = 16385;
-  EXPECT_EQ(detect_lines(*wall, cam, hz, bad, *out), LineStatus::kBadParams);
 }
 
 TEST(Lines, PointsOfOneCutRunWithinAScanSpacingAreNoLine) {

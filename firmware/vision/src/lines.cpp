@@ -1342,22 +1342,6 @@ bool cross_keep(const CrossKeep& k, const LineResult& out, const FieldLine& fl) 
   return true;
 }
 
-// LineParams::cut_along_min_sin_q14: false when members first..last of chain c hold a point of
-// EdgeOrigin::kCutAlong and the fitted line fl crosses the scan direction (ux, uy), Q14, with a
-// sine below min_sin_q14.
-bool crosses_scans(const Chain& c, int first, int last, const LineResult& out,
-                   const FieldLine& fl, std::int32_t ux, std::int32_t uy,
-                   std::int32_t min_sin_q14) {
-  bool cut = false;
-  for (int m = first; m <= last && !cut; ++m)
-    cut = out.edges[c.members[m]].origin == EdgeOrigin::kCutAlong;
-  if (!cut) return true;
-  // Q14 unit vectors: the cross product (Q28) is below 2^29.
-  std::int32_t s = fl.dir_x_q14 * uy - fl.dir_y_q14 * ux;
-  if (s < 0) s = -s;
-  return s >= min_sin_q14 * kOneQ14;
-}
-
 // A point (Q4) beyond the floor's edge: past one of the first `lines` lines of out that is a
 // border, by more than margin_q4 on the side the scan direction up (ux, uy, Q14) points to, and
 // along it within its fitted extent or kBorderReachPx beyond an end.
@@ -1481,9 +1465,6 @@ void fit_chains(const Chains& ch, const CameraFrame& cam, const LineParams& p, L
       int trim_end = -1;
       if (fits) {
         if (!keep(fl)) continue;
-        if (p.cut_along_min_sin_q14 > 0 && !crosses_scans(c, r.first, r.last, out, fl, ux, uy,
-                                                          p.cut_along_min_sin_q14))
-          continue;
         if (p.end_bend_q4 > 0 && n >= min_points + 2) {
           const auto dist = [&](int m) {
             return ((xs[m] - fl.mean_x_q4) * fl.dir_y_q14 -
@@ -1637,7 +1618,6 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.min_line_contrast_pct > 1000 || p.max_point_offset_q4 < 0 || p.end_bend_q4 < 0 ||
       p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
-      p.cut_along_min_sin_q14 < 0 || p.cut_along_min_sin_q14 > kOneQ14 ||
       p.max_short_residual_q4 < 0 || p.cross_beyond_border_q4 < 0 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||

@@ -265,14 +265,6 @@ struct LineParams {
   // line is then measured as part of its width, and its centre put half a line width on the floor
   // before its far edge.
   bool cut_along_scan = true;
-  // Such a point's centre lies half a line width back along the scan line only when the scan
-  // line crosses the line nearly square. A line fitted through one or more of them (EdgeOrigin::
-  // kCutAlong) must cross the scan direction at this sine or more (Q14; 0: any angle). Default
-  // sin 45 degrees: a wall's base across the image's bottom-left corner, whose white triangle the
-  // horizon's chord cannot cross either, ran along the scan lines at about 30 degrees (lab seed
-  // 23); seeds 1-60: one false line less, one standing piece less (docs/evaluation.md, "Lines,
-  // session 10").
-  std::int32_t cut_along_min_sin_q14 = 11585;
   std::int32_t min_intersection_angle_urad = 436332;  // 25 degrees
   // Both lines of an intersection hold at least this many edge points.
   std::int32_t min_intersection_points = 6;
