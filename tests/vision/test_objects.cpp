@@ -579,6 +579,31 @@ TEST(Objects, ABallCutByTheBorderIsPlacedAtItsDiscsCentre) {
   EXPECT_NEAR(b->y_mm, y, 3);
 }
 
+TEST(Objects, ABallCutByASideIsAtLeastAsTallAsItIsWide) {
+  // Seen through the right edge, a disc shows a chord at least as long as its cap is wide: a
+  // ball. A one-row orange strip there (a red robot's lower edge lit orange, lab seeds 43, 55,
+  // 60) is not, nor a strip along the bottom edge that is taller than wide.
+  Scene cap;
+  cap.disc(212, 120, 10, Label::kOrange);  // 6 of its 21 columns in view, 17 rows
+  EXPECT_NE(find(cap.recognise(), ObjectType::kBall), nullptr);
+  Scene strip;
+  strip.box(200, 120, 207, 120, Label::kOrange);
+  EXPECT_EQ(find(strip.recognise(), ObjectType::kBall), nullptr);
+  Scene left;
+  left.box(0, 120, 7, 120, Label::kOrange);
+  EXPECT_EQ(find(left.recognise(), ObjectType::kBall), nullptr);
+  Scene bottom;  // cut by the bottom edge: as wide as tall at least
+  bottom.box(100, 150, 101, 159, Label::kOrange);
+  EXPECT_EQ(find(bottom.recognise(), ObjectType::kBall), nullptr);
+  Scene bottom_cap;
+  bottom_cap.disc(100, 163, 10, Label::kOrange);
+  EXPECT_NE(find(bottom_cap.recognise(), ObjectType::kBall), nullptr);
+  // In a corner, cut on two sides, any aspect.
+  Scene corner;
+  corner.box(200, 156, 207, 159, Label::kOrange);
+  EXPECT_NE(find(corner.recognise(), ObjectType::kBall), nullptr);
+}
+
 TEST(Objects, OnlyTheLargestCandidatesOfAColourAreConsidered) {
   // kMaxCandidatesPerColour larger orange blobs above the horizon (rejected as balls) push a
   // smaller, real ball out of the orange bin; one fewer leaves room for it.

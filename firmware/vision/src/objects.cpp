@@ -7,6 +7,8 @@ namespace aibo::vision {
 namespace {
 
 constexpr std::uint16_t kFull = 32768;  // conformity / probability 1.0, Q15
+// An open upper bound for ratio_conf (Q8): any ratio above the lower one conforms.
+constexpr std::uint32_t kNoUpperQ8 = 0xffffffffu;
 
 // The object colours, each with its bin of candidate regions.
 enum Bin : int { kBinOrange = 0, kBinPink, kBinYellow, kBinBlue, kBinRed, kBinDark, kBins };
@@ -453,10 +455,20 @@ void recognise_objects(const RegionList& rl, std::int32_t width, std::int32_t he
       const Box b = box_of(r);
       if (above(r.centroid_x_q4, r.centroid_y_q4) > p.horizon_margin_q4) continue;
       std::uint32_t prob = density_conf(r.pixels, b, p.ball_density_q8);
-      if (!cut_by_border(b, width, height).any())
+      const Open cut = cut_by_border(b, width, height);
+      const bool cut_across = cut.top || cut.bottom;
+      if (!cut.any()) {
         prob = mul_p(prob, ratio_conf(b.h(), b.w(), tol, p.ball_aspect_q8, p.ball_aspect_q8));
+      } else if (cut.sides() != cut_across) {
+        // A disc cut by the left or right edge alone is at least as tall as it is wide (its
+        // visible chord is the longer extent), and one cut by the top or bottom alone at least
+        // as wide as tall: a strip one pixel high along a robot's red at the image's side is no
+        // ball. Cut at a corner, any aspect.
+        prob = mul_p(prob, cut_across ? ratio_conf(b.w(), b.h(), tol, p.ball_aspect_q8, kNoUpperQ8)
+                                      : ratio_conf(b.h(), b.w(), tol, p.ball_aspect_q8, kNoUpperQ8));
+      }
       if (prob < p.min_probability_q15 || (have && prob <= best.probability_q15)) continue;
-      if (labels != nullptr && !cut_by_border(b, width, height).any() &&
+      if (labels != nullptr && !cut.any() &&
           robot_colour_in_core(*labels, b, width, height))
         continue;
       best = from_box(ObjectType::kBall, static_cast<std::uint16_t>(prob), orange.idx[k], kNoRegion,
