@@ -1624,6 +1624,10 @@ TEST(Lines, CrossScanPointsBeyondTheFloorsEdgeAreNoPaint) {
   EXPECT_EQ(pole_lines(), 1);
   keep.cross_beyond_border_q4 = -1;
   EXPECT_EQ(detect_lines(*img, cam, hz, keep, *out), LineStatus::kBadParams);
+  keep.cross_beyond_border_q4 = (1 << 13) + 1;  // past any distance inside the image
+  EXPECT_EQ(detect_lines(*img, cam, hz, keep, *out), LineStatus::kBadParams);
+  keep.cross_beyond_border_q4 = 1 << 13;
+  EXPECT_EQ(detect_lines(*img, cam, hz, keep, *out), LineStatus::kOk);
 }
 
 TEST(Lines, ScanIsBitExactAtEveryRoll) {

@@ -35,6 +35,9 @@ constexpr int kMinDistinctLinePoints = 3;
 // point up to two default scan spacings beyond a border's end still lies beyond the floor's edge
 // (LineParams::cross_beyond_border_q4).
 constexpr std::int32_t kBorderReachPx = 8;
+// Largest LineParams::cross_beyond_border_q4: a point's distance from a line inside the image
+// (Q4 coordinates below 2^13) is below it, and margin_q4 x kOneQ14 stays below 2^27.
+constexpr std::int32_t kMaxCrossBeyondBorderQ4 = 1 << 13;
 
 struct Chain {
   std::int16_t first, last, prev;  // edge indices (prev: the one before last, or -1)
@@ -1619,6 +1622,7 @@ LineStatus detect_lines(const LabelImage& img, const YCbCrFrame* yuv, const Came
       p.wall_dip_px < 0 || p.wall_dip_px > kMaxWallDipPx || p.corner_residual_q4 < 0 ||
       p.corner_min_sin_q14 < 0 || p.corner_min_sin_q14 > kOneQ14 ||
       p.max_short_residual_q4 < 0 || p.cross_beyond_border_q4 < 0 ||
+      p.cross_beyond_border_q4 > kMaxCrossBeyondBorderQ4 ||
       p.intersection_margin_px < 0 ||
       p.intersection_margin_px > kMaxIntersectionReachPx || p.intersection_reach_px < 0 ||
       p.intersection_reach_px > kMaxIntersectionReachPx || p.intersection_on_px < 0 ||
