@@ -243,6 +243,7 @@ v::VisionParams params_for(const World& w) {
   if (const char* e = std::getenv("AIBO_EVAL_LINE_START_SLOPE")) p.lines.chain_start_slope = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_HIDDEN_GAPS")) p.lines.hidden_gap_chains = std::atoi(e) != 0;
   if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS")) p.lines.cross_scan_spacing_px = std::atoi(e);
+  if (const char* e = std::getenv("AIBO_EVAL_LINE_CROSS_POINTS")) p.lines.min_cross_line_points = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_LINE_REACH")) p.lines.further_reach_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_WALK_WALL_DIP")) p.walking_lines.wall_dip_px = std::atoi(e);
   if (const char* e = std::getenv("AIBO_EVAL_WALK_REACH")) p.walking_lines.further_reach_px = std::atoi(e);
